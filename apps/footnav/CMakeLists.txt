@@ -1,0 +1,11 @@
+add_executable(footnav
+  main.cpp
+  cmd_calibrate_mag.cpp
+  cmd_eval.cpp
+  cmd_reproduce.cpp
+  cmd_simulate.cpp
+  cmd_track.cpp
+)
+target_link_libraries(footnav PRIVATE footnav::core footnav::io footnav::sim footnav::eval
+  CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
+install(TARGETS footnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

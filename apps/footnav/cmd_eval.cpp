@@ -1,0 +1,5 @@
+// placeholder: replaced by the real subcommand
+#include "commands.hpp"
+namespace footnav::app {
+void add_eval(CLI::App& app, int* status) { (void)app; (void)status; }
+}  // namespace footnav::app

@@ -1,0 +1,6 @@
+# footnav::eval (placeholder until its sources land)
+add_library(footnav_eval INTERFACE)
+add_library(footnav::eval ALIAS footnav_eval)
+set_target_properties(footnav_eval PROPERTIES EXPORT_NAME eval)
+target_link_libraries(footnav_eval INTERFACE footnav::core)
+install(TARGETS footnav_eval EXPORT footnavTargets)

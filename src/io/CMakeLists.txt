@@ -1,0 +1,6 @@
+# footnav::io (placeholder until its sources land)
+add_library(footnav_io INTERFACE)
+add_library(footnav::io ALIAS footnav_io)
+set_target_properties(footnav_io PROPERTIES EXPORT_NAME io)
+target_link_libraries(footnav_io INTERFACE footnav::core)
+install(TARGETS footnav_io EXPORT footnavTargets)

@@ -1,0 +1,6 @@
+# footnav::sim (placeholder until its sources land)
+add_library(footnav_sim INTERFACE)
+add_library(footnav::sim ALIAS footnav_sim)
+set_target_properties(footnav_sim PROPERTIES EXPORT_NAME sim)
+target_link_libraries(footnav_sim INTERFACE footnav::core)
+install(TARGETS footnav_sim EXPORT footnavTargets)
