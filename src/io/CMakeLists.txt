@@ -1,6 +1,15 @@
-# footnav::io (placeholder until its sources land)
-add_library(footnav_io INTERFACE)
+# footnav::io: file formats around the core (readers convert to SI at the boundary).
+add_library(footnav_io STATIC
+  atomic_file.cpp
+  footnav_csv.cpp
+  named_table.cpp
+  table_reader.cpp
+  text_scan.cpp
+  trajectory_csv.cpp
+  truth_csv.cpp
+)
 add_library(footnav::io ALIAS footnav_io)
-set_target_properties(footnav_io PROPERTIES EXPORT_NAME io)
-target_link_libraries(footnav_io INTERFACE footnav::core)
-install(TARGETS footnav_io EXPORT footnavTargets)
+set_target_properties(footnav_io PROPERTIES EXPORT_NAME io OUTPUT_NAME footnav_io)
+target_link_libraries(footnav_io PUBLIC footnav::core PRIVATE PkgConfig::MATIO)
+target_compile_options(footnav_io PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS footnav_io EXPORT footnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,1 +1,8 @@
 # tests of footnav::io
+footnav_add_test(footnav_io_tests
+  error_test.cpp
+  atomic_file_test.cpp
+  footnav_csv_test.cpp
+  trajectory_csv_test.cpp
+)
+target_link_libraries(footnav_io_tests PRIVATE footnav::io)

@@ -1,0 +1,24 @@
+// Outputs of the tracker (docs/formats.md):
+//   trajectory: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step
+//   steps:      index,t_start_s,t_end_s,dx_m,dy_m,dz_m,x_end_m,y_end_m,z_end_m,height_class,heading_rad
+// roll/pitch/yaw are Z-Y-X Euler angles of q_b_to_w (paper Eq. 3).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "footnav/core/sample.hpp"
+#include "footnav/io/error.hpp"
+
+namespace footnav::io {
+
+/// One row per pose; time to 1 ns, positions and velocities to 1 um(/s), angles to 1 urad.
+Status write_trajectory_csv(const std::string& path, const std::vector<core::Pose>& poses);
+
+/// Reads a trajectory CSV back; q_b_to_w is rebuilt from roll/pitch/yaw.
+Result<std::vector<core::Pose>> read_trajectory_csv(const std::string& path);
+
+/// One row per step; d = p_end_w - p_start_w.
+Status write_steps_csv(const std::string& path, const std::vector<core::StepEvent>& steps);
+
+}  // namespace footnav::io

@@ -1,0 +1,218 @@
+#include "table_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace footnav::io::detail {
+
+RecordingBuilder::RecordingBuilder(std::string path, std::string format) : path_(std::move(path)) {
+  rec_.format = std::move(format);
+}
+
+std::optional<IoError> RecordingBuilder::add(const core::ImuSample& s, size_t line, size_t column) {
+  if (!rec_.samples.empty()) {
+    const double prev = rec_.samples.back().t_s;
+    if (s.t_s < prev) {
+      char buf[128];
+      std::snprintf(buf, sizeof buf,
+                    "time goes backwards: %.9g s after %.9g s, expected non-decreasing time",
+                    s.t_s, prev);
+      return IoError{path_, line, column, buf};
+    }
+    if (s.t_s == prev) ++rec_.stats.repeated_timestamps;
+  }
+  if (accel_range_ > 0 || gyro_range_ > 0) {
+    bool sat = false;
+    for (int i = 0; i < 3; ++i) {
+      if (accel_range_ > 0 && std::abs(s.accel_b[i]) >= 0.999 * accel_range_) sat = true;
+      if (gyro_range_ > 0 && std::abs(s.gyro_b[i]) >= 0.999 * gyro_range_) sat = true;
+    }
+    if (sat) ++rec_.stats.saturated_samples;
+  }
+  rec_.samples.push_back(s);
+  return std::nullopt;
+}
+
+void RecordingBuilder::warn(size_t line, const std::string& what) {
+  rec_.stats.warnings.push_back(IoError{path_, line, 0, what}.to_string());
+}
+
+void RecordingBuilder::drop_line(size_t line, const std::string& why) {
+  ++rec_.stats.dropped_lines;
+  warn(line, "line dropped: " + why);
+}
+
+Result<Recording> RecordingBuilder::finish() {
+  auto& s = rec_.samples;
+  if (s.empty())
+    return IoError{path_, 0, 0, "no data rows (header only?), expected at least one sample"};
+  // The nominal rate from the median step when the file does not state one: robust to the
+  // repeats and gaps that real logs have.
+  if (!(rec_.nominal_rate_hz > 0) && s.size() > 1) {
+    std::vector<double> dts;
+    dts.reserve(s.size() - 1);
+    for (size_t i = 1; i < s.size(); ++i) {
+      const double dt = s[i].t_s - s[i - 1].t_s;
+      if (dt > 0) dts.push_back(dt);
+    }
+    if (!dts.empty()) {
+      auto mid = dts.begin() + std::ptrdiff_t((dts.size() - 1) / 2);  // lower median
+      std::nth_element(dts.begin(), mid, dts.end());
+      if (*mid > 0) rec_.nominal_rate_hz = 1.0 / *mid;
+    }
+  }
+  if (rec_.nominal_rate_hz > 0) {
+    const double limit = 1.5 / rec_.nominal_rate_hz;
+    for (size_t i = 1; i < s.size(); ++i) {
+      const double dt = s[i].t_s - s[i - 1].t_s;
+      if (dt > limit) ++rec_.stats.gaps;
+      rec_.stats.max_dt_s = std::max(rec_.stats.max_dt_s, dt);
+    }
+  }
+  return std::move(rec_);
+}
+
+std::optional<IoError> check_text(const std::string& path, std::string_view data,
+                                  std::string_view expected) {
+  if (is_blank(data))
+    return IoError{path, 0, 0, "empty file, expected " + std::string(expected)};
+  if (looks_binary(data))
+    return IoError{path, 1, 0, "binary data, expected a text table: " + std::string(expected)};
+  return std::nullopt;
+}
+
+namespace {
+
+std::string column_label(const TableSpec& spec, int index) {
+  std::string s = "field " + std::to_string(index + 1);
+  if (index >= 0 && size_t(index) < spec.names.size() && !spec.names[size_t(index)].empty())
+    s += " (" + spec.names[size_t(index)] + ")";
+  return s;
+}
+
+int max_index(const TableSpec& spec) {
+  int m = std::max(spec.time.index, spec.time.valid_index);
+  for (const auto* g : {spec.accel, spec.gyro, spec.mag})
+    for (int i = 0; i < 3; ++i) m = std::max({m, g[i].index, g[i].valid_index});
+  return m;
+}
+
+}  // namespace
+
+Result<Recording> read_table(std::string_view data, size_t header_lines, const TableSpec& spec,
+                             RecordingBuilder& b) {
+  const int needed = max_index(spec) + 1;
+  const bool has_mag = spec.mag[0].index >= 0;
+  b.set_has_mag(has_mag);
+  // A rough count of rows so the vector grows once.
+  b.reserve(size_t(std::count(data.begin(), data.end(), '\n')) + 1);
+
+  LineReader lines(data);
+  Line line;
+  std::vector<std::string_view> f;
+  f.reserve(64);
+  size_t row = 0;
+
+  while (lines.next(line)) {
+    if (line.number <= header_lines) continue;
+    const std::string_view text = line.text;
+    if (is_blank(text)) continue;
+    if (spec.hash_comments && trim(text).front() == '#') continue;
+    if (spec.delimiter == 0)
+      split_ws(text, f);
+    else
+      split(text, spec.delimiter, f);
+    if (!spec.row_tag.empty() && (f.empty() || trim(f[0]) != spec.row_tag)) continue;
+
+    // A bad row is an error, unless it is the last line and has no line end: a recording
+    // cut off mid-write keeps its complete rows and says which line it dropped.
+    auto bad = [&](size_t column, const std::string& what) -> std::optional<IoError> {
+      if (!line.terminated) {
+        b.drop_line(line.number, what + " (last line, cut off?)");
+        return std::nullopt;
+      }
+      return IoError{b.path(), line.number, column, what};
+    };
+    auto col_of = [&](int i) { return size_t(f[size_t(i)].data() - text.data()) + 1; };
+
+    if (int(f.size()) < needed) {
+      // Name the first column that is missing.
+      int missing = int(f.size());
+      std::string what = "missing " + column_label(spec, missing) + ": found " +
+                         std::to_string(f.size()) + " fields, expected at least " +
+                         std::to_string(needed);
+      if (auto e = bad(text.size() + 1, what)) return *e;
+      continue;
+    }
+
+    size_t nan_count = 0;
+    std::optional<IoError> err;
+    bool dropped = false;
+    auto get = [&](const ColumnPick& p, double& out) -> bool {
+      if (p.index < 0) {
+        out = std::nan("");
+        return true;
+      }
+      const std::string_view field = f[size_t(p.index)];
+      if (spec.empty_field_is_nan && is_blank(field)) {
+        out = std::nan("");
+        ++nan_count;
+        return true;
+      }
+      double v;
+      if (!parse_double(field, v)) {
+        const std::string what = "non-numeric " + column_label(spec, p.index) + " " +
+                                 quote_field(field) + ", expected a number";
+        err = bad(col_of(p.index), what);
+        if (!err) dropped = true;
+        return false;
+      }
+      if (p.valid_index >= 0) {
+        double flag;
+        if (parse_double(f[size_t(p.valid_index)], flag) && flag == 0) v = std::nan("");
+      }
+      if (std::isnan(v)) ++nan_count;
+      out = v * p.scale;
+      return true;
+    };
+
+    core::ImuSample s;
+    double t = 0;
+    if (spec.time.index >= 0) {
+      if (!get(spec.time, t)) {
+        if (err) return *err;
+        continue;
+      }
+      if (!std::isfinite(t)) {
+        b.drop_line(line.number, "time field is not a finite number");
+        continue;
+      }
+    } else {
+      t = double(row) / spec.rate_hz;
+    }
+    s.t_s = t;
+    double v[9];
+    bool ok = true;
+    for (int i = 0; i < 3 && ok; ++i) ok = get(spec.accel[i], v[i]);
+    for (int i = 0; i < 3 && ok; ++i) ok = get(spec.gyro[i], v[3 + i]);
+    for (int i = 0; i < 3 && ok && has_mag; ++i) ok = get(spec.mag[i], v[6 + i]);
+    if (!ok) {
+      if (err) return *err;
+      (void)dropped;
+      continue;
+    }
+    s.accel_b = {v[0], v[1], v[2]};
+    s.gyro_b = {v[3], v[4], v[5]};
+    if (has_mag) {
+      s.mag_b = {v[6], v[7], v[8]};
+      s.has_mag = true;
+    }
+    b.count_nan(nan_count);
+    if (auto e = b.add(s, line.number, spec.time.index >= 0 ? col_of(spec.time.index) : 1))
+      return *e;
+    ++row;
+  }
+  return b.finish();
+}
+
+}  // namespace footnav::io::detail

@@ -1,0 +1,101 @@
+#include "text_scan.hpp"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+
+namespace footnav::io::detail {
+
+FileData& FileData::operator=(FileData&& o) noexcept {
+  if (this != &o) {
+    unmap();
+    map_ = o.map_;
+    map_size_ = o.map_size_;
+    copy_ = std::move(o.copy_);
+    o.map_ = nullptr;
+    o.map_size_ = 0;
+  }
+  return *this;
+}
+
+void FileData::unmap() {
+  if (map_ != nullptr) ::munmap(const_cast<char*>(map_), map_size_);
+  map_ = nullptr;
+  map_size_ = 0;
+}
+
+Result<FileData> read_whole_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    return IoError{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
+  if (S_ISDIR(st.st_mode)) return IoError{path, 0, 0, "is a folder, expected a file"};
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return IoError{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
+  FileData out;
+  if (S_ISREG(st.st_mode) && st.st_size > 0) {
+    void* m = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (m != MAP_FAILED) {
+      ::close(fd);
+      out.map_ = static_cast<const char*>(m);
+      out.map_size_ = size_t(st.st_size);
+      return out;
+    }
+  }
+  std::string data;
+  data.resize(size_t(st.st_size));
+  size_t done = 0;
+  while (true) {
+    if (done == data.size()) data.resize(data.size() + 65536);  // grows if the file did
+    const ssize_t n = ::read(fd, data.data() + done, data.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      return IoError{path, 0, 0, std::string("read failed: ") + std::strerror(e)};
+    }
+    if (n == 0) break;
+    done += size_t(n);
+  }
+  ::close(fd);
+  data.resize(done);
+  out.copy_ = std::move(data);
+  return out;
+}
+
+std::string quote_field(std::string_view field) {
+  std::string s = "'";
+  size_t count = 0;
+  for (const char c : field) {
+    if (++count > 24) {
+      s += "...";
+      break;
+    }
+    if (c >= 0x20 && c < 0x7f) {
+      s += c;
+    } else {
+      static const char* hex = "0123456789abcdef";
+      s += "\\x";
+      s += hex[(static_cast<unsigned char>(c) >> 4) & 0xf];
+      s += hex[static_cast<unsigned char>(c) & 0xf];
+    }
+  }
+  s += "'";
+  return s;
+}
+
+bool looks_binary(std::string_view data) {
+  // A NUL or many control bytes in the first 4 KiB: not a text table.
+  const size_t n = std::min<size_t>(data.size(), 4096);
+  size_t control = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const unsigned char c = static_cast<unsigned char>(data[i]);
+    if (c == 0) return true;
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t') ++control;
+  }
+  return control * 20 > n;  // over 5 %
+}
+
+}  // namespace footnav::io::detail

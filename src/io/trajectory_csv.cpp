@@ -1,0 +1,75 @@
+#include "footnav/io/trajectory_csv.hpp"
+
+#include "footnav/io/atomic_file.hpp"
+#include "named_table.hpp"
+
+namespace footnav::io {
+
+Status write_trajectory_csv(const std::string& path, const std::vector<core::Pose>& poses) {
+  auto opened = AtomicFileWriter::open(path);
+  if (!opened) return opened.error();
+  AtomicFileWriter& w = opened.value();
+  w.write("t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step\n");
+  for (const auto& p : poses) {
+    const core::Euler e = p.q_b_to_w.to_euler();
+    w.write_fixed(p.t_s, 9);
+    const double v[] = {p.p_w.x, p.p_w.y, p.p_w.z, p.v_w.x, p.v_w.y, p.v_w.z, e.roll, e.pitch, e.yaw};
+    for (const double x : v) {
+      w.put(',');
+      w.write_fixed(x, 6);
+    }
+    w.put(',');
+    w.put(p.stance ? '1' : '0');
+    w.put(',');
+    w.write_uint(p.step);
+    w.put('\n');
+  }
+  return w.commit();
+}
+
+Result<std::vector<core::Pose>> read_trajectory_csv(const std::string& path) {
+  auto t = detail::read_named_csv(path, {"t_s", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps",
+                                         "roll_rad", "pitch_rad", "yaw_rad", "stance", "step"});
+  if (!t) return t.error();
+  const auto& table = t.value();
+  std::vector<core::Pose> poses(table.rows());
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const double* r = table.row(i);
+    core::Pose& o = poses[i];
+    o.t_s = r[0];
+    o.p_w = {core::real(r[1]), core::real(r[2]), core::real(r[3])};
+    o.v_w = {core::real(r[4]), core::real(r[5]), core::real(r[6])};
+    o.q_b_to_w = core::Quat::from_euler({core::real(r[7]), core::real(r[8]), core::real(r[9])});
+    o.stance = r[10] != 0;
+    o.step = r[11] > 0 ? uint32_t(r[11]) : 0;
+  }
+  return poses;
+}
+
+Status write_steps_csv(const std::string& path, const std::vector<core::StepEvent>& steps) {
+  auto opened = AtomicFileWriter::open(path);
+  if (!opened) return opened.error();
+  AtomicFileWriter& w = opened.value();
+  w.write("index,t_start_s,t_end_s,dx_m,dy_m,dz_m,x_end_m,y_end_m,z_end_m,height_class,heading_rad\n");
+  for (const auto& s : steps) {
+    w.write_uint(s.index);
+    w.put(',');
+    w.write_fixed(s.t_start_s, 9);
+    w.put(',');
+    w.write_fixed(s.t_end_s, 9);
+    const core::Vec3 d = s.p_end_w - s.p_start_w;
+    const double v[] = {d.x, d.y, d.z, s.p_end_w.x, s.p_end_w.y, s.p_end_w.z};
+    for (const double x : v) {
+      w.put(',');
+      w.write_fixed(x, 6);
+    }
+    w.put(',');
+    w.write_int(s.height_class);
+    w.put(',');
+    w.write_fixed(s.heading_rad, 6);
+    w.put('\n');
+  }
+  return w.commit();
+}
+
+}  // namespace footnav::io
