@@ -1,7 +1,9 @@
 #include "table_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstring>
 
 namespace footnav::io::detail {
 
@@ -97,6 +99,45 @@ int max_index(const TableSpec& spec) {
   return m;
 }
 
+/// The common case in one pass: every wanted field a plain number. Walks the line once with
+/// from_chars (no splitting, no trimming); anything unusual returns false and the caller
+/// takes the careful path, which also words the error.
+bool fast_row(std::string_view line, char delim, int needed, const std::vector<char>& wanted,
+              double* out) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (int i = 0; i < needed; ++i) {
+    if (wanted[size_t(i)]) {
+      if (p < end && *p == '+') ++p;
+      const auto r = std::from_chars(p, end, out[i]);
+      if (r.ec != std::errc()) return false;
+      p = r.ptr;
+      if (i + 1 < needed) {
+        if (p >= end || *p != delim) return false;
+        ++p;
+      } else if (p < end && *p != delim) {
+        return false;
+      }
+    } else if (i + 1 < needed) {
+      const void* d = std::memchr(p, delim, size_t(end - p));
+      if (d == nullptr) return false;
+      p = static_cast<const char*>(d) + 1;
+    }
+  }
+  return true;
+}
+
+/// 1-based character column where field `index` starts.
+size_t field_column(std::string_view line, char delim, int index) {
+  size_t pos = 0;
+  for (int i = 0; i < index; ++i) {
+    const size_t d = line.find(delim, pos);
+    if (d == std::string_view::npos) return 0;
+    pos = d + 1;
+  }
+  return pos + 1;
+}
+
 }  // namespace
 
 Result<Recording> read_table(std::string_view data, size_t header_lines, const TableSpec& spec,
@@ -113,9 +154,48 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
   f.reserve(64);
   size_t row = 0;
 
+  // Which fields the fast path must parse, and whether it may be used at all.
+  std::vector<char> wanted(size_t(std::max(needed, 1)), 0);
+  bool fast_ok = spec.delimiter != 0 && spec.row_tag.empty() && !spec.empty_field_is_nan &&
+                 spec.time.index >= 0;
+  auto want = [&](const ColumnPick& c) {
+    if (c.index >= 0) wanted[size_t(c.index)] = 1;
+    if (c.valid_index >= 0) fast_ok = false;
+  };
+  want(spec.time);
+  for (int i = 0; i < 3; ++i) {
+    want(spec.accel[i]);
+    want(spec.gyro[i]);
+    if (has_mag) want(spec.mag[i]);
+  }
+  std::vector<double> vals(wanted.size());
+
   while (lines.next(line)) {
     if (line.number <= header_lines) continue;
     const std::string_view text = line.text;
+    if (fast_ok && !text.empty() && fast_row(text, spec.delimiter, needed, wanted, vals.data())) {
+      core::ImuSample s;
+      s.t_s = vals[size_t(spec.time.index)] * spec.time.scale;
+      size_t nan_count = 0;
+      auto pick = [&](const ColumnPick& c) {
+        const double v = vals[size_t(c.index)];
+        nan_count += std::isnan(v);
+        return v * c.scale;
+      };
+      if (std::isfinite(s.t_s)) {
+        s.accel_b = {pick(spec.accel[0]), pick(spec.accel[1]), pick(spec.accel[2])};
+        s.gyro_b = {pick(spec.gyro[0]), pick(spec.gyro[1]), pick(spec.gyro[2])};
+        if (has_mag) {
+          s.mag_b = {pick(spec.mag[0]), pick(spec.mag[1]), pick(spec.mag[2])};
+          s.has_mag = true;
+        }
+        b.count_nan(nan_count);
+        if (auto e = b.add(s, line.number, field_column(text, spec.delimiter, spec.time.index)))
+          return *e;
+        ++row;
+        continue;
+      }
+    }
     if (is_blank(text)) continue;
     if (spec.hash_comments && trim(text).front() == '#') continue;
     if (spec.delimiter == 0)

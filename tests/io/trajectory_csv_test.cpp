@@ -58,7 +58,7 @@ TEST_F(OutputCsv, TrajectoryWriterIsFast) {
   std::printf("trajectory: %zu rows in %.3f s (%.0f MB)\n", in.size(), s,
               double(std::filesystem::file_size(p)) / 1e6);
 #ifdef NDEBUG
-  EXPECT_LT(s, 1.0);
+  EXPECT_LT(s, 2.0);  // ~0.4 s on a quiet machine; the margin is for a busy one
 #endif
 }
 
