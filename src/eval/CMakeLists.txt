@@ -1,6 +1,18 @@
-# footnav::eval (placeholder until its sources land)
-add_library(footnav_eval INTERFACE)
+# footnav::eval: error metrics against every kind of truth, manifest evaluation.
+add_library(footnav_eval
+  alignment.cpp
+  evaluate.cpp
+  manifest.cpp
+  metrics.cpp
+  sim_truth.cpp
+  stance.cpp
+  trajectory.cpp
+  truth_files.cpp
+)
 add_library(footnav::eval ALIAS footnav_eval)
-set_target_properties(footnav_eval PROPERTIES EXPORT_NAME eval)
-target_link_libraries(footnav_eval INTERFACE footnav::core)
-install(TARGETS footnav_eval EXPORT footnavTargets)
+set_target_properties(footnav_eval PROPERTIES EXPORT_NAME eval OUTPUT_NAME footnav_eval)
+target_compile_options(footnav_eval PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(footnav_eval
+  PUBLIC footnav::core
+  PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::MATIO)
+install(TARGETS footnav_eval EXPORT footnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

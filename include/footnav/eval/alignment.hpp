@@ -1,0 +1,39 @@
+// Rigid alignments of an estimated trajectory onto a truth, for the error metrics.
+//
+// - fit_yaw_translation: the least-squares rotation about z plus translation (no scale), in
+//   closed form (the 2D case of Umeyama 1991, "Least-squares estimation of transformation
+//   parameters between two point patterns", with the scale fixed to 1).
+// - pyshoe_heading_alignment: the single-point heading alignment that pyshoe (Wagstaff,
+//   Peretroukhin, Kelly 2017/2020, University of Toronto foot-mounted dataset) applies before
+//   its published Vicon error.
+#pragma once
+
+#include <vector>
+
+#include "footnav/core/vec3.hpp"
+
+namespace footnav::eval {
+
+/// p_dst = Rz(yaw) * p_src + translation.
+struct YawTranslation {
+  double yaw_rad = 0;
+  core::Vec3 translation;  ///< m; z is used only by 3D residuals
+
+  core::Vec3 apply(const core::Vec3& p) const;
+};
+
+/// Minimises sum |Rz(yaw) src_k + t - dst_k|^2 over yaw and t (3D residuals: the yaw is the
+/// 2D optimum, since a rotation about z leaves z alone, and t_z is the mean z offset).
+/// Pairs with a non-finite point are ignored; fewer than one valid pair gives the identity.
+YawTranslation fit_yaw_translation(const std::vector<core::Vec3>& src,
+                                   const std::vector<core::Vec3>& dst);
+
+/// Rotates a copy of `estimate` (already with origin at its first sample) about z so that the
+/// direction to its first sample at least `min_distance_m` horizontally from the start matches
+/// the truth's direction to the sample of the same index. Without such a sample the estimate is
+/// returned unrotated.
+std::vector<core::Vec3> pyshoe_heading_alignment(const std::vector<core::Vec3>& estimate,
+                                                 const std::vector<core::Vec3>& truth,
+                                                 double min_distance_m = 0.8);
+
+}  // namespace footnav::eval

@@ -1,0 +1,23 @@
+// The metrics of one manifest recording, from its tracked poses and steps and its truth entries.
+// Kept apart from reading and tracking so that it can be tested on synthetic tracks.
+#pragma once
+
+#include <vector>
+
+#include "footnav/core/sample.hpp"
+#include "footnav/eval/manifest.hpp"
+#include "footnav/eval/metrics.hpp"
+#include "footnav/eval/result.hpp"
+
+namespace footnav::eval {
+
+/// Computes, in the order of `recording.truth`, the metrics of each truth entry (a name given
+/// by two entries, e.g. strides_detected by footprints and strides, appears once). Truth files
+/// are read here; a truth that cannot be read is an error naming the file. Time axes of mocap
+/// truths and of the poses are both taken relative to their own first sample: the captures
+/// start with the recordings.
+Result<MetricList> evaluate_truths(const RecordingEntry& recording,
+                                   const std::vector<core::Pose>& poses,
+                                   const std::vector<core::StepEvent>& steps);
+
+}  // namespace footnav::eval

@@ -1,0 +1,28 @@
+// Readers of the truth files that come with real recordings (the recordings themselves are
+// read by footnav::io). Errors as values: the message names the file and what was expected.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "footnav/eval/metrics.hpp"
+#include "footnav/eval/result.hpp"
+#include "footnav/eval/trajectory.hpp"
+
+namespace footnav::eval {
+
+/// pyshoe's Vicon trials (MATLAB v5): `ts` (1 x N, s) and `gt` (N x 3, m, z up), the
+/// positions sample-synchronous with the recording's `imu`.
+Result<Trajectory> read_pyshoe_truth(const std::filesystem::path& mat_path);
+
+/// gaitmap's motion capture CSV: two header rows (`marker` names repeated over x, y, z, then the
+/// axes), an index column, then marker triples. Row i is at t = i / rate_hz (the capture starts
+/// with the IMU recording); `unit` is "mm" or "m". Empty or NaN fields become NaN positions.
+Result<Trajectory> read_mocap_csv(const std::filesystem::path& csv_path, const std::string& marker,
+                                  const std::string& unit, double rate_hz);
+
+/// The footprints sidecar .mat: `GCP_meters` (K x 2), `GCP_stride_numbers` (K values),
+/// `numberOfStrides`.
+Result<Footprints> read_footprints_mat(const std::filesystem::path& mat_path);
+
+}  // namespace footnav::eval
