@@ -1,1 +1,242 @@
-// filled in below
+#include "footnav/core/paper_tracker.hpp"
+
+#include <cmath>
+
+#include "footnav/core/conventions.hpp"
+#include "footnav/core/tilt_compass.hpp"
+
+namespace footnav::core {
+
+PaperTracker::PaperTracker(const PaperTrackerSettings& settings)
+    : settings_(settings),
+      ahrs_(settings.ahrs),
+      heading_(settings.heading),
+      gait_(settings.gait),
+      zupt_(settings.zupt),
+      height_(settings.height),
+      init_detector_(settings.gait) {
+  reset();
+}
+
+void PaperTracker::reset() {
+  ahrs_.reset();
+  heading_.reset(0);
+  gait_.reset();
+  init_detector_.reset();
+  zupt_.begin();
+  diag_ = PaperTrackerDiagnostics{};
+  faults_ = TrackerFaults{};
+  init_accel_sum_ = init_gyro_sum_ = init_mag_sum_ = Vec3{};
+  init_count_ = init_mag_count_ = 0;
+  init_still_s_ = init_elapsed_s_ = 0;
+  have_time_ = false;
+  last_t_s_ = 0;
+  samples_ = 0;
+  in_swing_ = false;
+  steps_ = 0;
+  p_w_ = step_start_w_ = Vec3{};
+  step_start_t_s_ = 0;
+  step_first_sample_ = 0;
+  last_pose_ = Pose{};
+}
+
+Quat PaperTracker::navigation_attitude() const {
+  // The fused heading replaces the AHRS yaw: q_nav = Rz(h - y) * q.
+  if (!settings_.use_magnetometer) return ahrs_.attitude();
+  const real d = wrap_angle(diag_.fused_heading_rad - diag_.gyro_heading_rad);
+  const Quat rz{std::cos(d / 2), 0, 0, std::sin(d / 2)};
+  return (rz * ahrs_.attitude()).normalized();
+}
+
+bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
+  // Stillness before the attitude is known: (|a| - g)^2 stands in for the world-frame term.
+  const bool still = init_detector_.update(Vec3{0, 0, s.accel_b.norm()}, s.gyro_b, dt_s);
+  const bool mag_ok = settings_.use_magnetometer && s.has_mag && s.mag_b.is_finite();
+  if (still) {
+    init_accel_sum_ += s.accel_b;
+    init_gyro_sum_ += s.gyro_b;
+    if (mag_ok) {
+      init_mag_sum_ += settings_.mag_calibration.apply(s.mag_b);
+      ++init_mag_count_;
+    }
+    ++init_count_;
+    init_still_s_ += dt_s;
+  }
+  const bool long_enough = init_still_s_ >= settings_.init_duration_s;
+  const bool moving_now = !still && init_still_s_ >= settings_.init_min_duration_s;
+  // A walk that never stands still at the start: initialise from this sample alone.
+  init_elapsed_s_ += dt_s;
+  const bool give_up = !still && init_elapsed_s_ > 5 * settings_.init_duration_s;
+  if (!still && !moving_now && !give_up) {
+    // Not still long enough: start the average again.
+    init_accel_sum_ = init_gyro_sum_ = init_mag_sum_ = Vec3{};
+    init_count_ = init_mag_count_ = 0;
+    init_still_s_ = 0;
+    return false;
+  }
+  if (!long_enough && !moving_now && !give_up) return false;
+
+  const real n = init_count_ > 0 ? real(init_count_) : real(1);
+  const bool averaged = init_count_ > 0 && !give_up;
+  const Vec3 accel = averaged ? init_accel_sum_ / n : s.accel_b;
+  const Vec3 gyro_bias = averaged ? init_gyro_sum_ / n : Vec3{};
+  Euler e = tilt_from_gravity(accel);
+  e.yaw = 0;
+  if (averaged && init_mag_count_ > 0) {
+    const Vec3 mag = init_mag_sum_ / real(init_mag_count_);
+    e.yaw = compass_heading(mag, e.roll, e.pitch);
+  } else if (mag_ok) {
+    e.yaw = compass_heading(settings_.mag_calibration.apply(s.mag_b), e.roll, e.pitch);
+  }
+  ahrs_.reset(Quat::from_euler(e));  // Eq. (6)
+  ahrs_.set_gyro_bias(gyro_bias);
+  heading_.reset(e.yaw);
+  gait_.reset();
+  diag_.initialised = true;
+  diag_.gyro_heading_rad = diag_.fused_heading_rad = e.yaw;
+  return true;
+}
+
+StepEvent PaperTracker::finish_step(double t_s, StepCorrection* correction) {
+  const Vec3 e_v = zupt_.velocity_w();
+  const auto& hs = height_.settings();
+  int s = 0;
+  real b_z = settings_.zupt.b;
+  if (hs.enabled) {
+    s = height_.classify(e_v.z, zupt_.vz_max_mps(), zupt_.vz_min_mps());  // Eq. (13)
+    b_z = height_.vertical_gain(s, settings_.zupt.b);
+  }
+  StepCorrection c = zupt_.correction(settings_.zupt.b, b_z);  // Eq. (12)
+  if (hs.enabled && s == 0) c.z_detrend_m = zupt_.corrected_displacement(c).z;  // level: dz = 0
+  const Vec3 p_end = step_start_w_ + zupt_.corrected_displacement(c);
+
+  StepEvent ev;
+  ev.index = ++steps_;
+  ev.t_start_s = step_start_t_s_;
+  ev.t_end_s = t_s;
+  ev.first_sample = step_first_sample_;
+  ev.samples = zupt_.samples();
+  ev.p_start_w = step_start_w_;
+  ev.p_end_w = p_end;
+  ev.velocity_error_w = e_v;
+  ev.vz_max_mps = zupt_.vz_max_mps();
+  ev.height_class = s;
+  ev.heading_rad = diag_.fused_heading_rad;
+  *correction = c;
+  p_w_ = p_end;
+  return ev;
+}
+
+TrackerOutput PaperTracker::push(const ImuSample& in) {
+  TrackerOutput out;
+  ImuSample s = in;
+
+  // Time: the sample's own clock, checked, never assumed.
+  real dt = 0;
+  if (have_time_) {
+    const double d = s.t_s - last_t_s_;
+    if (!(d >= 0)) {
+      ++faults_.backward_timestamps;  // also NaN time
+      s.t_s = last_t_s_;
+    } else if (d == 0) {
+      ++faults_.repeated_timestamps;
+    } else if (d > settings_.max_dt_s) {
+      ++faults_.gaps;
+      dt = settings_.max_dt_s;
+    } else {
+      dt = real(d);
+    }
+  } else if (!std::isfinite(s.t_s)) {
+    s.t_s = 0;
+  }
+  // Bad readings are bridged with the last good ones, so every sample maps to one pose.
+  if (!s.accel_b.is_finite() || !s.gyro_b.is_finite()) {
+    ++faults_.nonfinite_samples;
+    s.accel_b = Vec3{0, 0, 0};
+    s.gyro_b = Vec3{0, 0, 0};
+    dt = 0;  // no information: hold the state for this sample
+  }
+  if (s.has_mag && !s.mag_b.is_finite()) {
+    ++faults_.nonfinite_mag;
+    s.has_mag = false;
+  }
+  have_time_ = true;
+  last_t_s_ = s.t_s;
+  out.dt_s = dt;
+  const uint64_t index = samples_++;
+
+  if (!diag_.initialised) {
+    if (!initialise_from_stillness(s, dt)) {
+      out.pose.t_s = s.t_s;
+      out.pose.q_b_to_w = Quat::from_euler(tilt_from_gravity(s.accel_b));
+      last_pose_ = out.pose;
+      return out;
+    }
+    out.pose.t_s = s.t_s;
+    out.pose.q_b_to_w = navigation_attitude();
+    last_pose_ = out.pose;
+    return out;
+  }
+
+  // Attitude: time-shared fusion, the accelerometer only while the foot was still.
+  ahrs_.update(s.gyro_b, s.accel_b, dt, gait_.stance() && dt > 0);
+  const Euler e = ahrs_.attitude().to_euler();
+  diag_.gyro_heading_rad = e.yaw;
+  if (settings_.use_magnetometer) {
+    if (s.has_mag) {
+      const Vec3 m = settings_.mag_calibration.apply(s.mag_b);  // Eq. (1, 2)
+      diag_.compass_heading_rad = compass_heading(m, e.roll, e.pitch);  // Eq. (3, 4)
+      diag_.fused_heading_rad = heading_.update(e.yaw, diag_.compass_heading_rad, dt);  // Eq. (7, 8)
+    } else {
+      diag_.fused_heading_rad = heading_.update_gyro_only(e.yaw);
+    }
+    diag_.heading = heading_.diagnostics();
+    if (heading_.timed_fusion_due()) {
+      // Timed fusion: q <- p, the quaternion of the fused Euler angles (Eq. 6).
+      ahrs_.set_attitude(Quat::from_euler(Euler{e.roll, e.pitch, diag_.fused_heading_rad}));
+      heading_.timed_fusion_done();
+      diag_.gyro_heading_rad = diag_.fused_heading_rad;
+      ++diag_.timed_fusions;
+    }
+  } else {
+    diag_.fused_heading_rad = e.yaw;
+  }
+  const Quat q_nav = navigation_attitude();
+  const Vec3 accel_w = q_nav.rotate(s.accel_b);
+
+  // Gait extraction, Eq. (9) to (11).
+  const bool stance = gait_.update(accel_w, s.gyro_b - ahrs_.gyro_bias(), dt);
+  diag_.gait = gait_.diagnostics();
+
+  Pose& pose = out.pose;
+  pose.t_s = s.t_s;
+  pose.q_b_to_w = q_nav;
+  if (!stance) {
+    if (!in_swing_) {
+      in_swing_ = true;
+      zupt_.begin();
+      step_start_w_ = p_w_;
+      step_start_t_s_ = s.t_s;
+      step_first_sample_ = index;
+    }
+    zupt_.add(accel_w + kGravity_w, dt);
+    pose.p_w = step_start_w_ + zupt_.displacement_w();
+    pose.v_w = zupt_.velocity_w();
+    pose.stance = false;
+    out.pose_final = false;
+  } else {
+    if (in_swing_) {
+      in_swing_ = false;
+      out.step = finish_step(s.t_s, &out.correction);
+      out.step_ended = true;
+    }
+    pose.p_w = p_w_;
+    pose.v_w = Vec3{};
+    pose.stance = true;
+  }
+  pose.step = steps_;
+  last_pose_ = pose;
+  return out;
+}
+
+}  // namespace footnav::core

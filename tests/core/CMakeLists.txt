@@ -1,1 +1,17 @@
-# tests of footnav::core
+# Unit tests of footnav::core: one file per module, plus the allocation check of push().
+footnav_add_test(footnav_core_tests
+  test_conventions.cpp
+  test_mag_calibration.cpp
+  test_tilt_compass.cpp
+  test_ahrs.cpp
+  test_heading_fusion.cpp
+  test_gait_detector.cpp
+  test_zupt_smoother.cpp
+  test_height_compensator.cpp
+  test_paper_tracker.cpp
+)
+target_link_libraries(footnav_core_tests PRIVATE footnav::core)
+
+# Counts heap allocations with a replaced global operator new: its own executable.
+footnav_add_test(footnav_core_alloc_tests test_no_allocation.cpp)
+target_link_libraries(footnav_core_alloc_tests PRIVATE footnav::core)

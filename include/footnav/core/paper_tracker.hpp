@@ -1,0 +1,114 @@
+// The whole method of Zheng & Peng (2016), Fig. 1, as one streaming tracker:
+// magnetometer calibration and tilt compensation -> quaternion AHRS with stance-only
+// accelerometer fusion -> heading fusion with the compass (real-time and timed) -> gait
+// extraction -> velocity integration with the zero-velocity smoothing correction per step ->
+// height compensation.
+//
+// push(sample) returns the pose of that sample at once; during a swing it is provisional
+// (plain integration) and the StepEvent emitted when the foot is still again carries the
+// correction that makes the step's samples final (latency: one step). Memory is fixed at
+// construction; push() never allocates.
+#pragma once
+
+#include <cstdint>
+
+#include "footnav/core/ahrs.hpp"
+#include "footnav/core/gait_detector.hpp"
+#include "footnav/core/heading_fusion.hpp"
+#include "footnav/core/height_compensator.hpp"
+#include "footnav/core/mag_calibration.hpp"
+#include "footnav/core/sample.hpp"
+#include "footnav/core/zupt_smoother.hpp"
+
+namespace footnav::core {
+
+struct PaperTrackerSettings {
+  AhrsSettings ahrs;
+  HeadingFusionSettings heading;
+  GaitDetectorSettings gait;
+  ZuptSmootherSettings zupt;
+  HeightCompensatorSettings height;
+  MagCalibration mag_calibration;      ///< Eq. (1, 2), identity when not calibrated
+  bool use_magnetometer = true;        ///< false: heading from the gyro alone
+  /// s of stillness averaged to initialise attitude and gyro bias (start-up calibration).
+  real init_duration_s = real(1.0);
+  real init_min_duration_s = real(0.2);  ///< s: initialise with less if the walk starts sooner
+  real max_dt_s = real(0.1);           ///< s: a longer interval is a gap (counted, then bridged)
+};
+
+/// Samples the tracker could not use as they came, by cause.
+struct TrackerFaults {
+  uint32_t nonfinite_samples = 0;     ///< NaN/Inf in accel or gyro: skipped, pose held
+  uint32_t nonfinite_mag = 0;         ///< NaN/Inf in the magnetometer: that sample uses the gyro only
+  uint32_t repeated_timestamps = 0;   ///< dt == 0: attitude and velocity not advanced
+  uint32_t backward_timestamps = 0;   ///< dt < 0: skipped
+  uint32_t gaps = 0;                  ///< dt > max_dt_s: integrated with max_dt_s
+};
+
+struct TrackerOutput {
+  Pose pose;                 ///< the pose of this sample
+  bool pose_final = true;    ///< false during a swing (wait for the step's correction)
+  bool step_ended = false;   ///< a step was finalised at this sample
+  StepEvent step;            ///< valid when step_ended
+  StepCorrection correction; ///< replay on the step's provisional poses (StepCorrector)
+  real dt_s = 0;             ///< s: the interval this sample was integrated over
+};
+
+struct PaperTrackerDiagnostics {
+  bool initialised = false;
+  real gyro_heading_rad = 0;     ///< y of Eq. (7)
+  real compass_heading_rad = 0;  ///< c of Eq. (7), when a magnetometer is used
+  real fused_heading_rad = 0;    ///< h of Eq. (7)
+  uint32_t timed_fusions = 0;
+  GaitDiagnostics gait;
+  HeadingFusionDiagnostics heading;
+};
+
+class PaperTracker {
+ public:
+  explicit PaperTracker(const PaperTrackerSettings& settings = {});
+
+  void reset();
+  TrackerOutput push(const ImuSample& sample);
+
+  const PaperTrackerSettings& settings() const { return settings_; }
+  const PaperTrackerDiagnostics& diagnostics() const { return diag_; }
+  const TrackerFaults& faults() const { return faults_; }
+  const GaitDetector& gait_detector() const { return gait_; }
+  uint32_t steps() const { return steps_; }
+  uint64_t samples() const { return samples_; }
+
+ private:
+  bool initialise_from_stillness(const ImuSample& s, real dt_s);
+  Quat navigation_attitude() const;
+  StepEvent finish_step(double t_s, StepCorrection* correction);
+
+  PaperTrackerSettings settings_;
+  Ahrs ahrs_;
+  HeadingFusion heading_;
+  GaitDetector gait_;
+  ZuptSmoother zupt_;
+  HeightCompensator height_;
+  PaperTrackerDiagnostics diag_;
+  TrackerFaults faults_;
+
+  // Start-up averaging before the first step.
+  GaitDetector init_detector_;
+  Vec3 init_accel_sum_, init_gyro_sum_, init_mag_sum_;
+  uint32_t init_count_ = 0, init_mag_count_ = 0;
+  real init_still_s_ = 0;
+  real init_elapsed_s_ = 0;
+
+  bool have_time_ = false;
+  double last_t_s_ = 0;
+  uint64_t samples_ = 0;
+  bool in_swing_ = false;
+  uint32_t steps_ = 0;
+  Vec3 p_w_;               ///< m: position at the last stance (final)
+  Vec3 step_start_w_;      ///< m: position when the current swing began
+  double step_start_t_s_ = 0;
+  uint64_t step_first_sample_ = 0;
+  Pose last_pose_;
+};
+
+}  // namespace footnav::core

@@ -1,0 +1,44 @@
+// Batch tracking on the host: runs a recording's samples through a core tracker and gathers
+// the final (corrected) poses and the steps. This is the one place that turns the streaming
+// core into whole trajectories; the CLI, eval and the bindings all call it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "footnav/core/mag_calibration.hpp"
+#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/sample.hpp"
+
+namespace footnav::pipeline {
+
+struct TrackOptions {
+  std::string method = "paper";           ///< "paper" (more to come)
+  core::PaperTrackerSettings paper;        ///< settings of the paper's method
+  std::optional<core::MagCalibration> mag_calibration;  ///< Eq. (1, 2) offsets and scales
+  bool use_magnetometer = true;            ///< false: heading from the gyro alone
+};
+
+struct Summary {
+  uint64_t samples = 0;
+  double duration_s = 0;
+  uint32_t steps = 0;
+  double distance_2d_m = 0;                ///< horizontal path length summed over steps
+  std::array<double, 3> final_position_m{};  ///< last pose, ENU
+  double return_error_2d_m = 0;            ///< first vs last stance position
+  double return_error_3d_m = 0;
+  core::TrackerFaults faults;              ///< samples skipped or bridged, by cause
+};
+
+struct TrackResult {
+  std::vector<core::Pose> poses;       ///< one per input sample, final
+  std::vector<core::StepEvent> steps;  ///< one per detected step
+  Summary summary;
+};
+
+TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOptions& options);
+
+}  // namespace footnav::pipeline

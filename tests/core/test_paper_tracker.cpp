@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "footnav/core/conventions.hpp"
+#include "footnav/core/paper_tracker.hpp"
+
+using namespace footnav::core;
+
+namespace {
+// Small deterministic noise for the tests (no dependence on <random>'s distributions).
+struct Noise {
+  uint64_t s = 0x9E3779B97F4A7C15ull;
+  double uniform() {
+    s ^= s << 13; s ^= s >> 7; s ^= s << 17;
+    return double(s >> 11) / double(1ull << 53);
+  }
+  double normal() {
+    double u1 = uniform(), u2 = uniform();
+    if (u1 < 1e-300) u1 = 1e-300;
+    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  }
+};
+
+ImuSample still_sample(double t, Noise& n, const Quat& q) {
+  ImuSample s;
+  s.t_s = t;
+  const Vec3 f = q.rotate_inverse(Vec3{} - kGravity_w);
+  // MPU-6050-like white noise at 100 Hz: 400 ug/sqrt(Hz), 0.005 deg/s/sqrt(Hz).
+  const double sa = 400e-6 * 9.80665 * std::sqrt(50.0), sg = 0.005 * kDegToRad * std::sqrt(50.0);
+  s.accel_b = f + Vec3{sa * n.normal(), sa * n.normal(), sa * n.normal()};
+  s.gyro_b = Vec3{0.001 + sg * n.normal(), -0.0005 + sg * n.normal(), 0.0004 + sg * n.normal()};
+  s.mag_b = q.rotate_inverse(Vec3{0, 35, -35});
+  s.has_mag = true;
+  return s;
+}
+}  // namespace
+
+TEST(PaperTracker, StandStillHourDoesNotMove) {
+  PaperTracker tr;
+  Noise n;
+  const Quat q = Quat::from_euler({0.2, -0.1, 0.7});  // any mounting
+  TrackerOutput out;
+  const int rate = 100;
+  for (int i = 0; i < 3600 * rate; ++i) out = tr.push(still_sample(i / double(rate), n, q));
+  EXPECT_EQ(tr.steps(), 0u);
+  EXPECT_EQ(out.pose.p_w.norm(), 0.0);
+  EXPECT_TRUE(out.pose.stance);
+  // The attitude stays on the truth: roll and pitch from gravity, yaw from the compass.
+  const Euler e = out.pose.q_b_to_w.to_euler();
+  EXPECT_NEAR(e.roll, 0.2, 0.01);
+  EXPECT_NEAR(e.pitch, -0.1, 0.01);
+  EXPECT_NEAR(wrap_angle(e.yaw - 0.7), 0, 2 * kDegToRad);
+  EXPECT_EQ(tr.diagnostics().timed_fusions, 29u);  // every 2 minutes after initialisation
+}
+
+TEST(PaperTracker, InitialisesAttitudeFromTheFirstStance) {
+  PaperTracker tr;
+  Noise n;
+  const Quat q = Quat::from_euler({2.5, 0.4, -1.9});  // upside-down-ish mounting
+  for (int i = 0; i < 200; ++i) tr.push(still_sample(i * 0.01, n, q));
+  ASSERT_TRUE(tr.diagnostics().initialised);
+  const Euler e = tr.push(still_sample(2.0, n, q)).pose.q_b_to_w.to_euler();
+  EXPECT_NEAR(wrap_angle(e.roll - 2.5), 0, 0.01);
+  EXPECT_NEAR(e.pitch, 0.4, 0.01);
+  EXPECT_NEAR(wrap_angle(e.yaw + 1.9), 0, 0.02);
+}
+
+TEST(PaperTracker, OneSwingIsOneStepEndingAtRest) {
+  PaperTracker tr;
+  Noise n;
+  const Quat level;
+  double t = 0;
+  const double dt = 0.005;
+  for (int i = 0; i < 400; ++i, t += dt) tr.push(still_sample(t, n, level));
+  // 0.5 s swing: forward acceleration a sine (0.4 m), with the foot rotating about y.
+  const int T = 100;
+  TrackerOutput out;
+  for (int k = 0; k < T; ++k, t += dt) {
+    ImuSample s = still_sample(t, n, level);
+    const double ph = 2 * M_PI * k / T;
+    s.accel_b.x += 0.4 * 2 * M_PI / (0.5 * 0.5) * std::sin(ph);
+    // A roll to and fro about the direction of travel: C2 holds through the swing and the
+    // net rotation is zero, so the forward acceleration stays forward.
+    s.gyro_b.x += k < T / 2 ? 3.0 : -3.0;
+    out = tr.push(s);
+  }
+  for (int i = 0; i < 200; ++i, t += dt) {
+    out = tr.push(still_sample(t, n, level));
+    if (out.step_ended) break;
+  }
+  ASSERT_EQ(tr.steps(), 1u);
+  EXPECT_TRUE(out.step_ended);
+  EXPECT_EQ(out.pose.v_w.norm(), 0.0);
+  EXPECT_NEAR(out.step.p_end_w.x, 0.4, 0.05);
+  EXPECT_EQ(out.step.height_class, 0);
+  EXPECT_NEAR(out.step.p_end_w.z, 0.0, 1e-9);  // level step: height change forced to zero
+}
+
+TEST(PaperTracker, NonFiniteAndRepeatedSamplesAreCountedNotIntegrated) {
+  PaperTracker tr;
+  Noise n;
+  for (int i = 0; i < 300; ++i) tr.push(still_sample(i * 0.01, n, Quat{}));
+  ImuSample bad = still_sample(3.0, n, Quat{});
+  bad.accel_b.x = NAN;
+  TrackerOutput out = tr.push(bad);
+  EXPECT_TRUE(out.pose.p_w.is_finite());
+  ImuSample rep = still_sample(3.0, n, Quat{});
+  out = tr.push(rep);
+  ImuSample mag = still_sample(3.01, n, Quat{});
+  mag.mag_b.y = NAN;
+  out = tr.push(mag);
+  EXPECT_EQ(tr.faults().nonfinite_samples, 1u);
+  EXPECT_EQ(tr.faults().repeated_timestamps, 1u);
+  EXPECT_EQ(tr.faults().nonfinite_mag, 1u);
+  EXPECT_TRUE(out.pose.q_b_to_w.is_finite());
+  ImuSample back = still_sample(2.0, n, Quat{});
+  tr.push(back);
+  EXPECT_EQ(tr.faults().backward_timestamps, 1u);
+  ImuSample gap = still_sample(10.0, n, Quat{});
+  tr.push(gap);
+  EXPECT_EQ(tr.faults().gaps, 1u);
+}
+
+TEST(PaperTracker, WithoutMagnetometerHeadingComesFromTheGyro) {
+  PaperTrackerSettings s;
+  s.use_magnetometer = false;
+  PaperTracker tr(s);
+  Noise n;
+  TrackerOutput out;
+  for (int i = 0; i < 500; ++i) out = tr.push(still_sample(i * 0.01, n, Quat::from_euler({0, 0, 1.0})));
+  EXPECT_NEAR(out.pose.q_b_to_w.to_euler().yaw, 0.0, 0.01);  // yaw starts at 0 without a compass
+}
