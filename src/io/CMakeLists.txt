@@ -2,11 +2,19 @@
 add_library(footnav_io STATIC
   atomic_file.cpp
   footnav_csv.cpp
+  gaitmap_csv.cpp
+  generic_csv.cpp
+  microstrain_csv.cpp
   named_table.cpp
+  openshoe_txt.cpp
+  pyshoe_mat.cpp
+  read_recording.cpp
   table_reader.cpp
   text_scan.cpp
   trajectory_csv.cpp
   truth_csv.cpp
+  xio_csv.cpp
+  xsens_txt.cpp
 )
 add_library(footnav::io ALIAS footnav_io)
 set_target_properties(footnav_io PROPERTIES EXPORT_NAME io OUTPUT_NAME footnav_io)

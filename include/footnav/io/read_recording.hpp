@@ -1,0 +1,41 @@
+// One entry point for every recording format footnav reads (docs/formats.md). Each reader
+// converts to SI at this boundary (g -> m/s^2 with 9.80665, deg/s -> rad/s, gauss -> uT)
+// and uses the file's own timestamps.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "footnav/io/error.hpp"
+#include "footnav/io/recording.hpp"
+
+namespace footnav::io {
+
+struct ReadOptions {
+  /// "auto" (recognise the file by content, header and extension), a name from
+  /// format_names(), or "generic-csv" (then columns below is required).
+  std::string format = "auto";
+  /// Which sensor of a multi-sensor file: gaitmap-csv "left_sensor" (default) or "right_sensor".
+  std::string sensor;
+
+  // generic-csv only.
+  /// Field indices (0-based): "t=0,ax=1,ay=2,az=3,gx=4,gy=5,gz=6[,mx=7,my=8,mz=9]"; without
+  /// t, time = row number / rate_hz.
+  std::string columns;
+  std::string accel_unit = "m/s2";  ///< "g" or "m/s2"
+  std::string gyro_unit = "rad/s";  ///< "deg/s" or "rad/s"
+  std::string mag_unit = "uT";      ///< "gauss", "uT" or "mG"
+  double rate_hz = 0;               ///< Hz, needed when there is no time column
+  double time_scale = 1;            ///< s per unit of the time column (1e-3 for ms)
+};
+
+/// Reads any supported recording.
+Result<Recording> read_recording(const std::string& path, const ReadOptions& options = {});
+
+/// The format "auto" would choose for this file, or an error saying why none fits.
+Result<std::string> detect_format(const std::string& path);
+
+/// Every accepted format name (without "auto").
+std::vector<std::string> format_names();
+
+}  // namespace footnav::io
