@@ -4,6 +4,8 @@ add_library(footnav_eval
   evaluate.cpp
   manifest.cpp
   metrics.cpp
+  results.cpp
+  run_manifest.cpp
   sim_truth.cpp
   stance.cpp
   trajectory.cpp
@@ -13,6 +15,6 @@ add_library(footnav::eval ALIAS footnav_eval)
 set_target_properties(footnav_eval PROPERTIES EXPORT_NAME eval OUTPUT_NAME footnav_eval)
 target_compile_options(footnav_eval PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(footnav_eval
-  PUBLIC footnav::core
+  PUBLIC footnav::core footnav::io footnav::pipeline
   PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::MATIO)
 install(TARGETS footnav_eval EXPORT footnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,86 @@
+#include "footnav/eval/run_manifest.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+#include <vector>
+
+#include "footnav/eval/evaluate.hpp"
+#include "footnav/io/read_recording.hpp"
+#include "footnav/pipeline/track.hpp"
+
+namespace footnav::eval {
+
+RecordingResult evaluate_recording(const RecordingEntry& recording, const std::string& method) {
+  RecordingResult out;
+  out.id = recording.id;
+  io::ReadOptions read;
+  read.format = recording.format;
+  read.sensor = recording.sensor;
+  io::Result<io::Recording> rec = io::read_recording(recording.path.string(), read);
+  if (!rec) {
+    out.error = rec.error().to_string();
+    return out;
+  }
+  const std::vector<core::ImuSample>& samples = rec.value().samples;
+  if (samples.empty()) {
+    out.error = recording.path.string() + ": no samples";
+    return out;
+  }
+  pipeline::TrackOptions options;
+  options.method = method;
+  const pipeline::TrackResult tracked = pipeline::track(samples, options);
+  Result<MetricList> metrics = evaluate_truths(recording, tracked.poses, tracked.steps);
+  if (!metrics) {
+    out.error = metrics.error;
+    return out;
+  }
+  out.metrics = {{"samples", double(samples.size())},
+                 {"duration_s", samples.back().t_s - samples.front().t_s},
+                 {"steps", double(tracked.steps.size())}};
+  out.metrics.insert(out.metrics.end(), metrics.value.begin(), metrics.value.end());
+  return out;
+}
+
+ManifestResults run_manifest_with(
+    const Manifest& manifest, const std::string& method, unsigned jobs,
+    const std::function<RecordingResult(const RecordingEntry&)>& evaluate) {
+  ManifestResults results;
+  results.method = method;
+  const std::size_t n = manifest.recordings.size();
+  results.recordings.resize(n);
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads = std::min<std::size_t>(jobs, n);
+
+  // Each worker takes the next recording index and writes only that slot.
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      const RecordingEntry& entry = manifest.recordings[i];
+      try {
+        results.recordings[i] = evaluate(entry);
+      } catch (const std::exception& e) {  // e.g. out of memory: this recording fails, not the run
+        results.recordings[i] = RecordingResult{entry.id, {}, std::string("failed: ") + e.what()};
+      }
+      if (results.recordings[i].id.empty()) results.recordings[i].id = entry.id;
+    }
+  };
+  if (threads <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(threads);
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
+  }
+  return results;
+}
+
+ManifestResults run_manifest(const Manifest& manifest, const std::string& method, unsigned jobs) {
+  return run_manifest_with(manifest, method, jobs, [&method](const RecordingEntry& r) {
+    return evaluate_recording(r, method);
+  });
+}
+
+}  // namespace footnav::eval

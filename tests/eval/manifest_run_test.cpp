@@ -1,0 +1,34 @@
+// End to end over the real manifest: every recording is read, tracked and evaluated. No accuracy
+// bounds yet (the tracker is being tuned): only that each ran and its metrics are finite where
+// they are defined.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "data_dir.hpp"
+#include "footnav/eval/run_manifest.hpp"
+
+namespace footnav::eval {
+namespace {
+
+TEST(ManifestRun, EveryRealRecordingRuns) {
+  if (!testing::have_data()) GTEST_SKIP() << "FOOTNAV_DATA has no manifest.json: set FOOTNAV_DATA";
+  const auto m = read_manifest(testing::data_dir() / "manifest.json");
+  ASSERT_TRUE(m.ok()) << m.error;
+  const ManifestResults r = run_manifest(m.value, "paper", 2);
+  ASSERT_EQ(r.recordings.size(), m.value.recordings.size());
+  for (std::size_t i = 0; i < r.recordings.size(); ++i) {
+    const RecordingResult& rec = r.recordings[i];
+    EXPECT_EQ(rec.id, m.value.recordings[i].id);
+    EXPECT_TRUE(rec.ok()) << rec.id << ": " << rec.error;
+    EXPECT_FALSE(rec.metrics.empty()) << rec.id;
+    for (const auto& [name, v] : rec.metrics) {
+      // footprint_rmse_m is defined only when the stride count matches.
+      if (name == "footprint_rmse_m" && std::isnan(v)) continue;
+      EXPECT_TRUE(std::isfinite(v)) << rec.id << " " << name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace footnav::eval
