@@ -35,7 +35,10 @@ std::unique_ptr<Motion> make_walk(const WalkPlan& plan, std::string* error);
 /// Standing, then turning through many orientations in place, then standing.
 std::unique_ptr<Motion> make_tumble(double stand_s, double turn_s);
 
-/// Minimum-jerk step from 0 (t <= a) to 1 (t >= b): 10u^3 - 15u^4 + 6u^5, C2 at both ends.
+/// Smooth step from 0 (t <= a) to 1 (t >= b): 35u^4 - 84u^5 + 70u^6 - 20u^7, whose first three
+/// derivatives vanish at both ends. C3 rather than the minimum-jerk quintic (C2) so that the
+/// jerk has no jumps either: trapezoidal strapdown integration of the samples then converges
+/// as dt^4 instead of picking up dt^2 x (jerk jump) at every join.
 Jet smooth_step(const Jet& t, double a, double b);
 
 }  // namespace footnav::sim::detail

@@ -17,6 +17,8 @@ constexpr std::array<const char*, 12> kNames = {
 WalkPlan paper_base(double duration_s, uint32_t steps) {
   WalkPlan p;
   p.gait.period_s = (duration_s - 2 * kStand_s) / steps;
+  // Faster walking stands still for a smaller part of the cycle (keeps the swing within 8 g).
+  if (p.gait.period_s < 1.3) p.gait.stance_fraction = 0.55;
   p.return_to_start = true;
   return p;
 }

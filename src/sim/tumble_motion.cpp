@@ -1,7 +1,8 @@
 // The magnetometer calibration motion (paper Sec. 3.1, Eq. 1, 2 need each axis' min and max):
 // the sensor held at one point and turned through many orientations, between two stands.
-// Yaw makes two full turns while pitch swings +-75 deg and roll through +-180 deg at other
-// frequencies, so every body axis sweeps close to +-B; one minimum-jerk time warp starts and
+// Yaw makes three full turns while pitch swings +-75 deg (1.5 cycles) and roll through
+// +-180 deg (2.5 cycles), so every body axis comes within 1% of +-B (checked on a grid of
+// frequency choices); one minimum-jerk time warp starts and
 // stops the motion smoothly.
 #include "motion.hpp"
 
@@ -17,8 +18,8 @@ class TumbleMotion final : public Motion {
   MotionState at(double t_s) const override {
     const Jet w = smooth_step(Jet::variable(t_s), stand_, stand_ + turn_);
     const double two_pi = 2 * core::kPi;
-    const Jet yaw = Jet{2 * two_pi} * w;
-    const Jet pitch = Jet{75 * core::kDegToRad} * sin(Jet{3 * two_pi} * w);
+    const Jet yaw = Jet{3 * two_pi} * w;
+    const Jet pitch = Jet{75 * core::kDegToRad} * sin(Jet{1.5 * two_pi} * w);
     const Jet roll = Jet{core::kPi} * sin(Jet{2.5 * two_pi} * w);
     MotionState m;
     m.p_w = {Jet{0}, Jet{0}, Jet{0}};

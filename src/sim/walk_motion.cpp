@@ -6,7 +6,10 @@
 //   B(tau) = H_k+1 - R_f heel_f                  foot origin if the heel were on H_k+1
 //   o(tau) = A + sigma (B - A) + lift            sigma: 0 in heel-off, 1 in heel strike
 // so the toe is exactly fixed during heel-off, the heel exactly fixed during heel strike, and
-// every term is C2 because yaw, alpha, sigma and lift are minimum-jerk blends.
+// every term is C3 because yaw, alpha, sigma and lift are smooth_step blends.
+// Pitch is two asymmetric humps: heel up to toe_off_pitch just after toe-off, then toe up to
+// heel_strike_pitch just before heel contact; neither extreme sits on a phase join, so the
+// foot never stops between heel-off, swing and heel strike.
 #include <algorithm>
 #include <cmath>
 
@@ -50,6 +53,7 @@ class WalkMotion final : public Motion {
     const size_t k = started - 1;
     const Stride& s = st_[k];
     if (t_s >= s.t0 + s.duration) return still(k + 1, uint32_t(k + 1));
+    if (t_s <= s.t0) return still(k, uint32_t(k));  // the first instant is still at rest
     return moving(k, t_s);
   }
 
@@ -92,11 +96,14 @@ class WalkMotion final : public Motion {
     const double t_off = g.heel_off_fraction, t_on = 1.0 - g.heel_strike_fraction;
     const double swing = t_on - t_off;
 
-    // Pitch: flat -> heel up (toe-off) -> toe up (heel strike) -> flat.
-    const Jet alpha = Jet{g.toe_off_pitch_rad} * smooth_step(tau, 0, t_off) +
-                      Jet{g.heel_strike_pitch_rad - g.toe_off_pitch_rad} *
-                          smooth_step(tau, t_off, t_on) -
-                      Jet{g.heel_strike_pitch_rad} * smooth_step(tau, t_on, 1);
+    // Pitch: flat -> heel up (peak just after toe-off) -> toe up (peak just before heel
+    // contact) -> flat; the two humps overlap in mid-swing.
+    const double up_peak = 1.15 * t_off, down_peak = t_on - 0.2 * g.heel_strike_fraction;
+    const double up_end = t_off + 0.6 * swing, down_start = t_off + 0.4 * swing;
+    const Jet alpha =
+        Jet{g.toe_off_pitch_rad} * (smooth_step(tau, 0, up_peak) - smooth_step(tau, up_peak, up_end)) +
+        Jet{g.heel_strike_pitch_rad} *
+            (smooth_step(tau, down_start, down_peak) - smooth_step(tau, down_peak, 1));
     // Heading over the whole movement: part of it in the toe pivot of heel-off.
     const Jet yaw = Jet{f0.yaw} + Jet{f1.yaw - f0.yaw} * smooth_step(tau, 0, 1);
     const JQuat q_f = yaw_quat(yaw) * axis_angle(0, 1, 0, -alpha);
@@ -107,12 +114,12 @@ class WalkMotion final : public Motion {
     Jet sigma_z = sigma_h;
     if (s.stairs > 0) sigma_z = smooth_step(tau, t_off, t_off + 0.7 * swing);
     if (s.stairs < 0) sigma_z = smooth_step(tau, t_off + 0.3 * swing, t_on);
-    // Lift: 64 u^3 (1-u)^3 peaks at 1 in mid-swing and is C2 at both ends.
+    // Lift: 256 u^4 (1-u)^4 peaks at 1 in mid-swing and is C3 at both ends.
     Jet lift{0};
     if (tau.v > t_off && tau.v < t_on) {
       const Jet u = (tau - Jet{t_off}) * Jet{1.0 / swing};
       const Jet w = u * (Jet{1} - u);
-      lift = Jet{64 * g.clearance_m} * w * w * w;
+      lift = Jet{256 * g.clearance_m} * w * w * w * w;
     }
 
     const FootGeometry& fg = plan_.foot;

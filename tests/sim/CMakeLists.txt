@@ -1,1 +1,8 @@
 # tests of footnav::sim
+footnav_add_test(sim_tests
+  kinematics_test.cpp
+  random_test.cpp
+  scenarios_test.cpp
+  sensor_model_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE footnav::sim)

@@ -6,8 +6,9 @@
 //   swing:       the foot travels to the next footprint, lifted by clearance_m, pitching
 //                from toe_off_pitch_rad through to heel_strike_pitch_rad;
 //   heel strike: the foot rolls flat about the heel, heel fixed.
-// Every profile is a minimum-jerk (quintic) blend, so position and attitude are C2 and the
-// accelerations finite. Heading changes of a turn are spread over the whole movement, so part
+// Every profile is a smooth step whose first three derivatives vanish at its ends (a septic,
+// one order above minimum-jerk), so position and attitude are C3: the accelerations are
+// finite and continuous, the jerk too. Heading changes of a turn are spread over the whole movement, so part
 // of them happens in the toe pivot of heel-off.
 #pragma once
 
