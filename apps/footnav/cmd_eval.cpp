@@ -1,5 +1,136 @@
-// placeholder: replaced by the real subcommand
+// footnav eval: errors of a trajectory against the simulator's truth, or of every recording of a
+// manifest against its real truth (docs: the metric names are those of footnav::eval).
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "commands.hpp"
+#include "footnav/eval/manifest.hpp"
+#include "footnav/eval/results.hpp"
+#include "footnav/eval/run_manifest.hpp"
+#include "footnav/eval/sim_truth.hpp"
+#include "footnav/eval/stance.hpp"
+#include "footnav/io/atomic_file.hpp"
+#include "footnav/io/trajectory_csv.hpp"
+#include "footnav/io/truth_csv.hpp"
+
 namespace footnav::app {
-void add_eval(CLI::App& app, int* status) { (void)app; (void)status; }
+
+namespace {
+
+struct EvalArgs {
+  std::string trajectory;
+  std::string truth;
+  std::string manifest;
+  std::string method = "paper";
+  std::string json;
+  unsigned jobs = 0;
+};
+
+bool write_atomic(const std::string& path, const std::string& text) {
+  auto w = io::AtomicFileWriter::open(path);
+  if (!w) {
+    fmt::print(stderr, "footnav eval: {}\n", w.error().to_string());
+    return false;
+  }
+  w.value().write(text);
+  const io::Status s = w.value().commit();
+  if (!s) {
+    fmt::print(stderr, "footnav eval: {}\n", s.error().to_string());
+    return false;
+  }
+  return true;
+}
+
+int run_against_sim_truth(const EvalArgs& a) {
+  auto poses = io::read_trajectory_csv(a.trajectory);
+  if (!poses) {
+    fmt::print(stderr, "footnav eval: {}\n", poses.error().to_string());
+    return 1;
+  }
+  auto rows = io::read_truth_csv(a.truth);
+  if (!rows) {
+    fmt::print(stderr, "footnav eval: {}\n", rows.error().to_string());
+    return 1;
+  }
+  if (poses.value().empty() || rows.value().empty()) {
+    fmt::print(stderr, "footnav eval: {} has no rows\n",
+               poses.value().empty() ? a.trajectory : a.truth);
+    return 1;
+  }
+  eval::Trajectory truth;
+  uint32_t strides_true = 0;
+  for (const io::TruthRow& r : rows.value()) {
+    truth.t_s.push_back(r.t_s);
+    truth.p_w.push_back(r.p_w);
+    strides_true = std::max(strides_true, r.stride);
+  }
+  // The trajectory CSV carries the step counter: stance k is where it first reaches k.
+  const std::vector<core::Vec3> stances = eval::stance_positions(poses.value());
+  const uint32_t steps = stances.empty() ? 0 : uint32_t(stances.size() - 1);
+  const eval::SimTruthErrors e =
+      eval::sim_truth_errors(eval::from_poses(poses.value()), stances, steps, truth, strides_true);
+
+  fmt::print("{:<22} {:>10}\n", "metric", "value");
+  for (const auto& [name, v] : eval::to_metric_list(e)) {
+    const bool count = name == "steps_detected" || name == "strides_true";
+    fmt::print("{:<22} {:>10}\n", name, count ? fmt::format("{:.0f}", v) : fmt::format("{:.3f}", v));
+  }
+  if (!a.json.empty()) {
+    eval::ManifestResults r;
+    r.method = "trajectory";
+    r.recordings.push_back({a.trajectory, eval::to_metric_list(e), ""});
+    if (!write_atomic(a.json, eval::to_json_text(r))) return 1;
+  }
+  return 0;
+}
+
+int run_manifest(const EvalArgs& a) {
+  auto m = eval::read_manifest(a.manifest);
+  if (!m) {
+    fmt::print(stderr, "footnav eval: {}\n", m.error);
+    return 1;
+  }
+  const eval::ManifestResults r = eval::run_manifest(m.value, a.method, a.jobs);
+  fmt::print("{}", eval::format_table(r));
+  if (!a.json.empty() && !write_atomic(a.json, eval::to_json_text(r))) return 1;
+  return r.all_ok() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_eval(CLI::App& app, int* status) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "eval", "Errors of a trajectory against simulator truth, or of a manifest's recordings");
+  sub->add_option("trajectory", args->trajectory, "Trajectory CSV written by footnav track")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--truth", args->truth, "Simulator truth CSV (with TRAJECTORY)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--manifest", args->manifest, "Recordings manifest (footnav-manifest/1)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--method", args->method, "Tracking method for --manifest")
+      ->capture_default_str();
+  sub->add_option("--json", args->json, "Write the results as JSON to this file");
+  sub->add_option("--jobs", args->jobs, "Recordings in parallel (0: one per core)")
+      ->capture_default_str();
+  sub->callback([args, status] {
+    const bool sim = !args->trajectory.empty() || !args->truth.empty();
+    if (sim == !args->manifest.empty()) {
+      fmt::print(stderr, "footnav eval: give either TRAJECTORY --truth TRUTH or --manifest M\n");
+      *status = 2;
+      return;
+    }
+    if (sim && (args->trajectory.empty() || args->truth.empty())) {
+      fmt::print(stderr, "footnav eval: TRAJECTORY and --truth go together\n");
+      *status = 2;
+      return;
+    }
+    *status = sim ? run_against_sim_truth(*args) : run_manifest(*args);
+  });
+}
+
 }  // namespace footnav::app

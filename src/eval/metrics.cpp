@@ -101,7 +101,7 @@ FootprintMetrics footprint_metrics(const std::vector<core::Vec3>& stances, const
     const uint32_t k = gcp.stride_numbers[i];
     if (k >= stances.size()) continue;
     est.push_back({stances[k].x, stances[k].y, 0});
-    floor.push_back({gcp.x_m[i], -gcp.y_m[i], 0});  // un-mirror the GCP frame
+    floor.push_back({gcp.x_m[i], gcp.negate_y ? -gcp.y_m[i] : gcp.y_m[i], 0});
   }
   if (est.empty()) return m;
   m.footprint_rmse_m = absolute_trajectory_error(est, floor).ate_2d_m;

@@ -115,7 +115,7 @@ Result<Trajectory> read_pyshoe_truth(const std::filesystem::path& mat_path) {
   t.t_s = ts.value.data;
   t.p_w.reserve(gt.value.rows);
   for (std::size_t i = 0; i < gt.value.rows; ++i) {
-    t.p_w.push_back({gt.value.at(i, 0), gt.value.at(i, 1), gt.value.at(i, 2)});
+    t.p_w.push_back({gt.value.at(i, 0), -gt.value.at(i, 1), gt.value.at(i, 2)});  // mirror, see header
   }
   return R::success(std::move(t));
 }

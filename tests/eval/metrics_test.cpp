@@ -116,15 +116,14 @@ TEST(Mocap, DetectsAWrongTrajectory) {
   EXPECT_GT(m.armse_2d_m, 0.1);
 }
 
-TEST(Footprints, AlignedAfterUnmirroring) {
-  // Five footprints; the estimate is the true floor path rotated and shifted, the GCP are stored
-  // with y negated as in the source files.
+TEST(Footprints, AlignedRigidlyAndMirroredOnRequest) {
+  // Five footprints; the estimate is the true floor path rotated and shifted.
   const std::vector<Vec3> floor{{0, 0, 0}, {0.7, 0, 0}, {1.4, 0.1, 0}, {1.5, 0.8, 0}, {1.5, 1.5, 0}};
   std::vector<Vec3> stances = rotate_shift_noise(floor, 0.9, {2, 3, 0}, 0, 5);
   Footprints gcp;
   for (std::size_t k = 0; k < floor.size(); k += 2) {  // only some strides measured
     gcp.x_m.push_back(floor[k].x);
-    gcp.y_m.push_back(-floor[k].y);
+    gcp.y_m.push_back(floor[k].y);
     gcp.stride_numbers.push_back(uint32_t(k));
   }
   gcp.strides_true = 4;
@@ -133,10 +132,12 @@ TEST(Footprints, AlignedAfterUnmirroring) {
   EXPECT_EQ(m.strides_true, 4u);
   EXPECT_LT(m.footprint_rmse_m, 1e-9);
 
-  // Without un-mirroring, the same data would not align: check the metric sees a mirror.
+  // A mirrored GCP frame does not align rigidly: the metric sees it, and negate_y undoes it.
   Footprints mirrored = gcp;
   for (double& y : mirrored.y_m) y = -y;
   EXPECT_GT(footprint_metrics(stances, mirrored).footprint_rmse_m, 0.05);
+  mirrored.negate_y = true;
+  EXPECT_LT(footprint_metrics(stances, mirrored).footprint_rmse_m, 1e-9);
 
   // One stride missed: no RMSE, counts still reported.
   stances.pop_back();

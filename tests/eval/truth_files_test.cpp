@@ -66,6 +66,16 @@ TEST(TruthFiles, RealFilesRead) {
   }
   EXPECT_GT(span, 10.0);
 
+  // The capture is right-handed with z up: walking away from the start, the left heel is on the
+  // left (counter-clockwise) of the right heel.
+  const auto right = read_mocap_csv(dir / "gaitmap/mocap_sample.csv", "R_FCC", "mm", 100);
+  ASSERT_TRUE(right.ok()) << right.error;
+  std::size_t k = 0;
+  const auto& l = mocap.value.p_w;
+  while (k + 1 < l.size() && std::hypot(l[k].x - l[0].x, l[k].y - l[0].y) < 3.0) ++k;
+  const core::Vec3 walk = l[k] - l[0], r_to_l = l[0] - right.value.p_w[0];
+  EXPECT_GT(walk.x * r_to_l.y - walk.y * r_to_l.x, 0.0);
+
   const auto wrong = read_footprints_mat(dir / "pyshoe-vicon/2017-11-22-11-22-03.mat");
   ASSERT_FALSE(wrong.ok());
   EXPECT_NE(wrong.error.find("GCP_meters"), std::string::npos);

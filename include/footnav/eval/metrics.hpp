@@ -54,15 +54,23 @@ MocapMetrics mocap_metrics(const Trajectory& estimate, const Trajectory& truth);
 MetricList to_metric_list(const MocapMetrics& m);
 
 /// Footprints measured on the floor (the microstrain-footprints sidecar .mat).
+///
+/// Handedness: the source's own processing negates the GCP y axis, presumably because it
+/// navigates in the sensor's z-down frame, whose x-y seen from above is the mirror image of ENU's.
+/// Against footnav's ENU estimates the GCP fit as stored: on recordings 31 and 17 the footprint
+/// RMSE is 0.34 m and 0.73 m as stored and 1.31 m and 5.8 m with y negated, while gaitmap's motion
+/// capture (left foot left of the right one: right-handed) confirms that the estimates themselves
+/// are not mirrored. Hence negate_y = false by default.
 struct Footprints {
-  std::vector<double> x_m, y_m;             ///< GCP_meters as stored (y mirrored, see below)
+  std::vector<double> x_m, y_m;             ///< GCP_meters, m
   std::vector<uint32_t> stride_numbers;     ///< GCP_stride_numbers: 0 = start, k = after stride k
   uint32_t strides_true = 0;                ///< numberOfStrides
+  bool negate_y = false;                    ///< mirror the GCP before comparing
 };
 
 /// `footprints`: footprint_rmse_m is the RMSE of stance k (k = the GCP's stride number) against
-/// the GCP with its y axis negated (the GCP frame is mirrored), after the least-squares 2D rigid
-/// alignment; NaN unless the detected stride count equals strides_true.
+/// the GCP, after the least-squares 2D rigid alignment; NaN unless the detected stride count
+/// equals strides_true.
 struct FootprintMetrics {
   double footprint_rmse_m = 0;
   uint32_t strides_detected = 0;

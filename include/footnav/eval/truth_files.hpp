@@ -12,7 +12,11 @@
 namespace footnav::eval {
 
 /// pyshoe's Vicon trials (MATLAB v5): `ts` (1 x N, s) and `gt` (N x 3, m, z up), the
-/// positions sample-synchronous with the recording's `imu`.
+/// positions sample-synchronous with the recording's `imu`. Returned with y negated: pyshoe
+/// compares the x-y of its z-down navigation frame with `gt` directly, so `gt`'s x-y is mirrored
+/// with respect to ENU. Evidence: on the three walking trials the ARMSE of footnav's estimate is
+/// 0.05, 0.42, 0.50 m against the negated and 0.91, 1.04, 0.99 m against the stored y (pyshoe's
+/// own `trial_error` is 0.03 m), and the tracker's handedness is confirmed on gaitmap's capture.
 Result<Trajectory> read_pyshoe_truth(const std::filesystem::path& mat_path);
 
 /// gaitmap's motion capture CSV: two header rows (`marker` names repeated over x, y, z, then the
