@@ -27,13 +27,14 @@ struct SimulateArgs {
   bool quiet = false;
 };
 
-// One row per stride of the instrumented foot (docs/formats.md, "strides-csv").
+// One row per stride of the instrumented foot: where and when it moved, and its height class.
 io::Status write_strides_csv(const std::string& path, const std::vector<sim::TruthStride>& s) {
   auto opened = io::AtomicFileWriter::open(path);
   if (!opened) return opened.error();
   io::AtomicFileWriter& w = opened.value();
-  w.write("index,t_start_s,t_end_s,x_start_m,y_start_m,z_start_m,x_end_m,y_end_m,z_end_m,"
-          "height_change_m,height_class\n");
+  w.write(
+      "index,t_start_s,t_end_s,x_start_m,y_start_m,z_start_m,x_end_m,y_end_m,z_end_m,"
+      "height_change_m,height_class\n");
   for (const sim::TruthStride& r : s) {
     w.write_uint(r.index);
     for (double v : {r.t_start_s, r.t_end_s, double(r.p_start_w.x), double(r.p_start_w.y),
@@ -114,8 +115,10 @@ void add_simulate(CLI::App& app, int* status) {
   cmd->add_option("--rate", args->rate_hz, "Sample rate, Hz (100 to 1000; 166.67 = 6 ms)")
       ->capture_default_str();
   cmd->add_flag("--ideal", args->ideal, "Error-free sensors: the true specific force, rate, field");
-  cmd->add_option("--duration", args->duration_s, "Length of stand-still, s")->capture_default_str();
-  cmd->add_option("--heading", args->heading_deg, "Initial heading, deg from east, counter-clockwise")
+  cmd->add_option("--duration", args->duration_s, "Length of stand-still, s")
+      ->capture_default_str();
+  cmd->add_option("--heading", args->heading_deg,
+                  "Initial heading, deg from east, counter-clockwise")
       ->capture_default_str();
   cmd->add_option("-o,--output", args->recording_path, "Recording CSV (footnav-csv)")->required();
   cmd->add_option("--truth", args->truth_path,

@@ -14,8 +14,8 @@
 namespace footnav::sim::detail {
 
 struct MotionState {
-  JVec3 p_w;          ///< m, sensor point, with its first and second time derivatives
-  JQuat q_b_to_w;     ///< sensor attitude, with its derivatives
+  JVec3 p_w;       ///< m, sensor point, with its first and second time derivatives
+  JQuat q_b_to_w;  ///< sensor attitude, with its derivatives
   bool stance = true;
   uint32_t strides_done = 0;
 };

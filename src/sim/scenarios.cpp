@@ -10,7 +10,7 @@ constexpr double kPi = core::kPi;
 constexpr double kStand_s = 2.5;  // s, standing at the start and at the end of every walk
 
 constexpr std::array<const char*, 12> kNames = {
-    "paper-1", "paper-2",  "paper-3",     "paper-4",    "paper-5",     "stand-still",
+    "paper-1",  "paper-2",   "paper-3",   "paper-4",     "paper-5",      "stand-still",
     "straight", "rectangle", "stairs-up", "stairs-down", "out-and-back", "mag-calibration"};
 
 // A plan whose stride period fits the paper's duration: (time - stands) / steps.
@@ -51,8 +51,8 @@ WalkPlan paper(int n) {
       p.stand(kStand_s).straight(2, 2).turn(-kPi / 2, 1, 0.4);
       floor_up_or_down(p, +1, kPi);
       p.turn(kPi / 2, 1, 0.4).straight(12, 13);
-      for (int i = 0; i < 4; ++i) p.straight(i % 2 == 0 ? 11 : 10, i % 2 == 0 ? 11.4 : 10.4)
-          .turn(kPi / 2, 1, 0.6);
+      for (int i = 0; i < 4; ++i)
+        p.straight(i % 2 == 0 ? 11 : 10, i % 2 == 0 ? 11.4 : 10.4).turn(kPi / 2, 1, 0.6);
       p.turn(kPi, 2, 0.3).straight(12, 13).turn(-kPi / 2, 1, 0.4);
       floor_up_or_down(p, -1, -kPi);
       p.turn(kPi / 2, 1, 0.4).straight(2, 2).turn(kPi, 2, 0.3);

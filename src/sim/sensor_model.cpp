@@ -17,22 +17,32 @@ enum Stream : uint64_t { kConstants = 1, kAccelNoise, kGyroNoise, kMagNoise, kTi
 // [MPU 6.2] accelerometer sensitivity per full-scale range, LSB/g.
 double accel_lsb_per_g(int full_scale_g) {
   switch (full_scale_g) {
-    case 2: return 16384;
-    case 4: return 8192;
-    case 8: return 4096;
-    case 16: return 2048;
-    default: return 0;
+    case 2:
+      return 16384;
+    case 4:
+      return 8192;
+    case 8:
+      return 4096;
+    case 16:
+      return 2048;
+    default:
+      return 0;
   }
 }
 
 // [MPU 6.1] gyroscope sensitivity per full-scale range, LSB/(deg/s).
 double gyro_lsb_per_dps(int full_scale_dps) {
   switch (full_scale_dps) {
-    case 250: return 131;
-    case 500: return 65.5;
-    case 1000: return 32.8;
-    case 2000: return 16.4;
-    default: return 0;
+    case 250:
+      return 131;
+    case 500:
+      return 65.5;
+    case 1000:
+      return 32.8;
+    case 2000:
+      return 16.4;
+    default:
+      return 0;
   }
 }
 
@@ -53,8 +63,8 @@ Mat3 random_axis_matrix(Rng& rng, double scale_max, double cross_max) {
   Mat3 m = Mat3::identity();
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
-      m.m[i][j] += real(i == j ? rng.uniform(-scale_max, scale_max)
-                               : rng.uniform(-cross_max, cross_max));
+      m.m[i][j] +=
+          real(i == j ? rng.uniform(-scale_max, scale_max) : rng.uniform(-cross_max, cross_max));
   return m;
 }
 
@@ -119,13 +129,22 @@ std::string validate(const SensorModelSettings& s) {
   if (!valid_mag_gain(s.mag.gain_lsb_per_gauss))
     return "mag.gain_lsb_per_gauss is " + std::to_string(s.mag.gain_lsb_per_gauss) +
            ", expected 1370, 1090, 820, 660, 440, 390, 330 or 230 (HMC5883L register B)";
-  const double non_negative[] = {s.accel.noise_density_mps2_rthz, s.accel.bias_mps2,
-                                 s.accel.bias_random_walk_mps2_rts, s.accel.scale_error_max,
-                                 s.accel.cross_axis_max, s.gyro.noise_density_rad_s_rthz,
-                                 s.gyro.bias_rad_s, s.gyro.bias_random_walk_rad_s_rts,
-                                 s.gyro.scale_error_max, s.gyro.cross_axis_max, s.mag.noise_uT,
-                                 s.mag.hard_iron_max_uT, s.mag.soft_iron_max,
-                                 s.mag.output_rate_hz, s.timestamp_jitter_s, s.earth.total_uT};
+  const double non_negative[] = {s.accel.noise_density_mps2_rthz,
+                                 s.accel.bias_mps2,
+                                 s.accel.bias_random_walk_mps2_rts,
+                                 s.accel.scale_error_max,
+                                 s.accel.cross_axis_max,
+                                 s.gyro.noise_density_rad_s_rthz,
+                                 s.gyro.bias_rad_s,
+                                 s.gyro.bias_random_walk_rad_s_rts,
+                                 s.gyro.scale_error_max,
+                                 s.gyro.cross_axis_max,
+                                 s.mag.noise_uT,
+                                 s.mag.hard_iron_max_uT,
+                                 s.mag.soft_iron_max,
+                                 s.mag.output_rate_hz,
+                                 s.timestamp_jitter_s,
+                                 s.earth.total_uT};
   for (double v : non_negative)
     if (!(v >= 0) || !std::isfinite(v))
       return "a sensor error setting is negative or not finite, expected a finite value >= 0";

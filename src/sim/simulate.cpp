@@ -11,8 +11,8 @@ namespace {
 using core::real;
 using core::Vec3;
 
-constexpr double kTumbleStand_s = 3;   // s, still before and after the calibration motion
-constexpr double kTumbleTurn_s = 40;   // s, turning
+constexpr double kTumbleStand_s = 3;  // s, still before and after the calibration motion
+constexpr double kTumbleTurn_s = 40;  // s, turning
 
 std::string list_names() {
   std::string s;
@@ -20,8 +20,8 @@ std::string list_names() {
   return s;
 }
 
-SimulationResult run(const detail::Motion& motion, std::string name, uint64_t seed,
-                     double rate_hz, const SensorModelSettings& sensor) {
+SimulationResult run(const detail::Motion& motion, std::string name, uint64_t seed, double rate_hz,
+                     const SensorModelSettings& sensor) {
   SimulationResult r;
   if (!(rate_hz >= kMinRate_hz && rate_hz <= kMaxRate_hz)) {
     r.error = "sample rate " + std::to_string(rate_hz) + " Hz: expected 100 to 1000 Hz";

@@ -38,7 +38,10 @@ class WalkMotion final : public Motion {
  public:
   WalkMotion(const WalkPlan& plan, std::vector<Footprint> fp, std::vector<Stride> st,
              double duration, std::vector<MagDisturbance> dist)
-      : plan_(plan), fp_(std::move(fp)), st_(std::move(st)), duration_(duration),
+      : plan_(plan),
+        fp_(std::move(fp)),
+        st_(std::move(st)),
+        duration_(duration),
         dist_(std::move(dist)) {}
 
   double duration_s() const override { return duration_; }
@@ -69,7 +72,8 @@ class WalkMotion final : public Motion {
       ts.p_end_w = {core::real(b.x.v), core::real(b.y.v), core::real(b.z.v)};
       ts.height_change_m = b.z.v - a.z.v;
       const double half_riser = 0.5 * plan_.stairs.riser_m;
-      ts.height_class = ts.height_change_m > half_riser ? 1 : (ts.height_change_m < -half_riser ? -1 : 0);
+      ts.height_class =
+          ts.height_change_m > half_riser ? 1 : (ts.height_change_m < -half_riser ? -1 : 0);
       out.push_back(ts);
     }
     return out;
@@ -100,10 +104,10 @@ class WalkMotion final : public Motion {
     // contact) -> flat; the two humps overlap in mid-swing.
     const double up_peak = 1.15 * t_off, down_peak = t_on - 0.2 * g.heel_strike_fraction;
     const double up_end = t_off + 0.6 * swing, down_start = t_off + 0.4 * swing;
-    const Jet alpha =
-        Jet{g.toe_off_pitch_rad} * (smooth_step(tau, 0, up_peak) - smooth_step(tau, up_peak, up_end)) +
-        Jet{g.heel_strike_pitch_rad} *
-            (smooth_step(tau, down_start, down_peak) - smooth_step(tau, down_peak, 1));
+    const Jet alpha = Jet{g.toe_off_pitch_rad} *
+                          (smooth_step(tau, 0, up_peak) - smooth_step(tau, up_peak, up_end)) +
+                      Jet{g.heel_strike_pitch_rad} * (smooth_step(tau, down_start, down_peak) -
+                                                      smooth_step(tau, down_peak, 1));
     // Heading over the whole movement: part of it in the toe pivot of heel-off.
     const Jet yaw = Jet{f0.yaw} + Jet{f1.yaw - f0.yaw} * smooth_step(tau, 0, 1);
     const JQuat q_f = yaw_quat(yaw) * axis_angle(0, 1, 0, -alpha);
@@ -161,7 +165,8 @@ std::string check_plan(const WalkPlan& p) {
   if (!(g.heel_off_fraction > 0 && g.heel_strike_fraction > 0 &&
         g.heel_off_fraction + g.heel_strike_fraction < 0.8))
     return "gait.heel_off_fraction and heel_strike_fraction must be > 0 and sum below 0.8";
-  if (!(g.stride_length_m >= 0 && g.stride_length_m < 3)) return "gait.stride_length_m must be in [0, 3) m";
+  if (!(g.stride_length_m >= 0 && g.stride_length_m < 3))
+    return "gait.stride_length_m must be in [0, 3) m";
   if (!(g.clearance_m >= 0 && g.clearance_m < 0.5)) return "gait.clearance_m must be in [0, 0.5) m";
   if (!(p.stairs.riser_m > 0 && p.stairs.riser_m < 0.3 && p.stairs.going_m > 0.1 &&
         p.stairs.going_m < 0.6))
@@ -248,8 +253,8 @@ std::unique_ptr<Motion> make_walk(const WalkPlan& plan, std::string* error) {
                " m above its start; expected as many stairs down as up";
       return nullptr;
     }
-    const size_t n = size_t(std::count_if(steps.begin(), steps.end(),
-                                          [](const Step& s) { return s.straight; }));
+    const size_t n =
+        size_t(std::count_if(steps.begin(), steps.end(), [](const Step& s) { return s.straight; }));
     if (n == 0) {
       *error = "walk plan: return_to_start needs at least one straight stride to adjust";
       return nullptr;

@@ -6,3 +6,8 @@ footnav_add_test(sim_tests
   sensor_model_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE footnav::sim)
+
+# The subcommand, run as a program (FOOTNAV_BIN).
+footnav_add_test(sim_cli_tests cli_simulate_test.cpp)
+add_dependencies(sim_cli_tests footnav)
+target_compile_definitions(sim_cli_tests PRIVATE FOOTNAV_BIN_BUILT="$<TARGET_FILE:footnav>")

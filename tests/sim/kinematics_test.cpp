@@ -56,9 +56,8 @@ Drift integrate(const Simulation& sim) {
     const double dt = sim.samples[k].t_s - sim.samples[k - 1].t_s;
     // The rate at mid-interval by cubic interpolation through four samples: the attitude
     // then stays within dt^4 of the truth even where the rate changes fast (heel strike).
-    const Vec3 wm = (k >= 2 && k + 1 < n)
-                        ? (w(k - 1) * 9 + w(k) * 9 - w(k - 2) - w(k + 1)) / 16
-                        : (w(k - 1) + w(k)) / 2;
+    const Vec3 wm = (k >= 2 && k + 1 < n) ? (w(k - 1) * 9 + w(k) * 9 - w(k - 2) - w(k + 1)) / 16
+                                          : (w(k - 1) + w(k)) / 2;
     q = rk4(q, w(k - 1), wm, w(k), dt);
     const Vec3 a = q.rotate(sim.samples[k].accel_b) + core::kGravity_w;
     const Vec3 v_next = v + (a_prev + a) * (dt / 2);
@@ -67,8 +66,8 @@ Drift integrate(const Simulation& sim) {
     a_prev = a;
     d.position_m = std::max(d.position_m, double((p - sim.truth[k].p_w).norm()));
     const Quat e = sim.truth[k].q_b_to_w.conjugate() * q;
-    d.attitude_rad = std::max(d.attitude_rad, 2 * std::asin(std::min(
-                                                      1.0, double(Vec3{e.x, e.y, e.z}.norm()))));
+    d.attitude_rad =
+        std::max(d.attitude_rad, 2 * std::asin(std::min(1.0, double(Vec3{e.x, e.y, e.z}.norm()))));
   }
   return d;
 }

@@ -1,8 +1,8 @@
+#include "footnav/sim/random.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "footnav/sim/random.hpp"
 
 namespace footnav::sim {
 namespace {
@@ -47,7 +47,7 @@ TEST(Rng, BoxMullerHasUnitMomentsAndGaussianTails) {
   }
   EXPECT_NEAR(sum / n, 0, 0.01);
   EXPECT_NEAR(sum2 / n, 1, 0.01);
-  EXPECT_NEAR(sum4 / n, 3, 0.06);                  // kurtosis of a normal
+  EXPECT_NEAR(sum4 / n, 3, 0.06);                   // kurtosis of a normal
   EXPECT_NEAR(double(beyond2) / n, 0.0455, 0.002);  // P(|x| > 2)
 }
 

@@ -97,8 +97,8 @@ TEST(SensorModel, MagnetometerNoiseAndIronAreAsDrawn) {
   const Simulation sim = run("stand-still", 2, 200, s, 20);
   // m = S m_b + h + noise, with m_b the Earth's field in the (still) body frame.
   const core::Quat q = sim.truth[0].q_b_to_w;
-  const Vec3 expect = sim.errors.soft_iron * q.rotate_inverse(s.earth.field_w()) +
-                      sim.errors.hard_iron_uT;
+  const Vec3 expect =
+      sim.errors.soft_iron * q.rotate_inverse(s.earth.field_w()) + sim.errors.hard_iron_uT;
   double sum2 = 0;
   for (const core::ImuSample& m : sim.samples) sum2 += (m.mag_b - expect).squared_norm();
   const double sigma = std::sqrt(sum2 / (3.0 * double(sim.samples.size())));

@@ -8,8 +8,8 @@
 //   heel strike: the foot rolls flat about the heel, heel fixed.
 // Every profile is a smooth step whose first three derivatives vanish at its ends (a septic,
 // one order above minimum-jerk), so position and attitude are C3: the accelerations are
-// finite and continuous, the jerk too. Heading changes of a turn are spread over the whole movement, so part
-// of them happens in the toe pivot of heel-off.
+// finite and continuous, the jerk too. Heading changes of a turn are spread over the whole
+// movement, so part of them happens in the toe pivot of heel-off.
 #pragma once
 
 #include "footnav/core/conventions.hpp"
@@ -19,13 +19,13 @@
 namespace footnav::sim {
 
 struct GaitSettings {
-  double stride_length_m = 1.1;     ///< m, level stride of the instrumented foot
-  double period_s = 1.35;           ///< s, one gait cycle (stride period); 1/cadence
-  double stance_fraction = 0.6;     ///< of period_s the foot is exactly still (slow walking)
-  double heel_off_fraction = 0.2;   ///< of the movement spent pivoting on the toe
+  double stride_length_m = 1.1;        ///< m, level stride of the instrumented foot
+  double period_s = 1.35;              ///< s, one gait cycle (stride period); 1/cadence
+  double stance_fraction = 0.6;        ///< of period_s the foot is exactly still (slow walking)
+  double heel_off_fraction = 0.2;      ///< of the movement spent pivoting on the toe
   double heel_strike_fraction = 0.16;  ///< of the movement spent rolling flat on the heel
-  double clearance_m = 0.12;        ///< m, extra lift of the foot at mid-swing
-  double toe_off_pitch_rad = -32 * core::kDegToRad;   ///< rad, heel up (toe-up positive)
+  double clearance_m = 0.12;           ///< m, extra lift of the foot at mid-swing
+  double toe_off_pitch_rad = -32 * core::kDegToRad;     ///< rad, heel up (toe-up positive)
   double heel_strike_pitch_rad = 18 * core::kDegToRad;  ///< rad, toe up at heel strike
 };
 
@@ -33,10 +33,11 @@ struct GaitSettings {
 struct FootGeometry {
   double toe_x_m = 0.16;   ///< m, toe pivot (metatarsal heads) ahead of the origin
   double heel_x_m = 0.07;  ///< m, heel pivot behind the origin
-  core::Vec3 sensor_f{0.08, 0, 0.07};  ///< m, sensor on the instep: ahead of the ankle, above the sole
+  core::Vec3 sensor_f{0.08, 0,
+                      0.07};  ///< m, sensor on the instep: ahead of the ankle, above the sole
   /// Mounting rotation body -> foot: a few degrees off, as a strap never sits square.
-  core::Quat q_b_to_f = core::Quat::from_euler({3 * core::kDegToRad, -5 * core::kDegToRad,
-                                                2 * core::kDegToRad});
+  core::Quat q_b_to_f =
+      core::Quat::from_euler({3 * core::kDegToRad, -5 * core::kDegToRad, 2 * core::kDegToRad});
 };
 
 /// Stair geometry; each stride of the instrumented foot takes two risers.

@@ -26,7 +26,8 @@ struct AccelSettings {
   /// g, full-scale range: 2, 4, 8 or 16 [MPU 6.2] (16384/8192/4096/2048 LSB/g).
   /// Default 8 g: a foot reaches 4-6 g in swing and more at heel strike.
   int full_scale_g = 8;
-  double noise_density_mps2_rthz = 400e-6 * core::kStandardGravity_mps2;  ///< [MPU 6.2] 400 ug/sqrt(Hz)
+  double noise_density_mps2_rthz =
+      400e-6 * core::kStandardGravity_mps2;  ///< [MPU 6.2] 400 ug/sqrt(Hz)
   /// m/s^2 per axis, random sign: the residual offset after a start-up calibration. The
   /// datasheet's zero-g offset is +-50 mg (x, y), +-80 mg (z) [MPU 6.2]; 3 mg is left after.
   double bias_mps2 = 3e-3 * core::kStandardGravity_mps2;
@@ -57,9 +58,11 @@ struct MagSettings {
   int gain_lsb_per_gauss = 1090;
   /// uT standard deviation per sample: the noise floor of 2 mGauss [HMC].
   double noise_uT = 2e-3 * core::kGaussToMicrotesla;
-  double hard_iron_max_uT = 30;  ///< uniform +-this per axis: magnetised parts of the shoe and board
-  double soft_iron_max = 0.1;    ///< uniform +-this on the diagonal, half of it off-diagonal (symmetric)
-  bool disturbances = true;      ///< add the walk's and the extra local disturbances
+  double hard_iron_max_uT =
+      30;  ///< uniform +-this per axis: magnetised parts of the shoe and board
+  double soft_iron_max =
+      0.1;  ///< uniform +-this on the diagonal, half of it off-diagonal (symmetric)
+  bool disturbances = true;  ///< add the walk's and the extra local disturbances
   std::vector<MagDisturbance> extra_disturbances;  ///< in addition to the walk plan's
   /// Hz, 0: a new reading every sample; else held between readings (continuous mode is 75 Hz
   /// at most [HMC], single-measurement mode up to 160 Hz).
@@ -71,9 +74,9 @@ struct SensorModelSettings {
   GyroSettings gyro;
   MagSettings mag;
   EarthField earth;
-  bool quantise = true;   ///< round to the chosen range's LSB
-  bool saturate = true;   ///< clip at full scale (MPU) / report -4096 on overflow (HMC)
-  bool noise = true;      ///< white noise on all three sensors
+  bool quantise = true;           ///< round to the chosen range's LSB
+  bool saturate = true;           ///< clip at full scale (MPU) / report -4096 on overflow (HMC)
+  bool noise = true;              ///< white noise on all three sensors
   double timestamp_jitter_s = 0;  ///< s, standard deviation of the stamp error (clipped to 0.4 dt)
 
   /// Everything off: measurements are the true specific force, rate and field.
@@ -85,8 +88,8 @@ std::string validate(const SensorModelSettings& settings);
 
 /// What one seed drew.
 struct SensorErrors {
-  core::Vec3 accel_bias_mps2;     ///< at t = 0
-  core::Vec3 gyro_bias_rad_s;     ///< at t = 0
+  core::Vec3 accel_bias_mps2;                        ///< at t = 0
+  core::Vec3 gyro_bias_rad_s;                        ///< at t = 0
   core::Mat3 accel_matrix = core::Mat3::identity();  ///< I + scale + cross-axis
   core::Mat3 gyro_matrix = core::Mat3::identity();
   core::Vec3 hard_iron_uT;
@@ -97,7 +100,7 @@ struct SensorErrors {
 struct SensorDiagnostics {
   uint64_t accel_saturated = 0;  ///< samples with at least one axis clipped
   uint64_t gyro_saturated = 0;
-  uint64_t mag_overflow = 0;     ///< samples with at least one axis at -4096
+  uint64_t mag_overflow = 0;  ///< samples with at least one axis at -4096
 };
 
 class SensorModel {

@@ -27,8 +27,8 @@ struct Simulation {
   std::string scenario;                  ///< name, or "plan" for a WalkPlan
   double rate_hz = 0;                    ///< Hz, nominal
   uint64_t seed = 0;
-  SensorErrors errors;                   ///< what the seed drew
-  SensorDiagnostics diagnostics;         ///< saturations and overflows
+  SensorErrors errors;            ///< what the seed drew
+  SensorDiagnostics diagnostics;  ///< saturations and overflows
 };
 
 /// A simulation or what was wrong with the request.

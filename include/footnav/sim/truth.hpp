@@ -19,13 +19,13 @@ struct TruthSample {
 };
 
 struct TruthStride {
-  uint32_t index = 0;    ///< 1-based
-  double t_start_s = 0;  ///< s, the foot starts moving (heel-off)
-  double t_end_s = 0;    ///< s, the foot is still again (flat after heel strike)
-  core::Vec3 p_start_w;  ///< m, sensor position at t_start_s
-  core::Vec3 p_end_w;    ///< m, sensor position at t_end_s
+  uint32_t index = 0;          ///< 1-based
+  double t_start_s = 0;        ///< s, the foot starts moving (heel-off)
+  double t_end_s = 0;          ///< s, the foot is still again (flat after heel strike)
+  core::Vec3 p_start_w;        ///< m, sensor position at t_start_s
+  core::Vec3 p_end_w;          ///< m, sensor position at t_end_s
   double height_change_m = 0;  ///< m, p_end_w.z - p_start_w.z
-  int height_class = 0;  ///< +1 up, -1 down, 0 level (paper Eq. 13's s)
+  int height_class = 0;        ///< +1 up, -1 down, 0 level (paper Eq. 13's s)
 };
 
 }  // namespace footnav::sim

@@ -14,11 +14,11 @@ enum class SegmentKind { stand, straight, turn, stairs };
 
 struct Segment {
   SegmentKind kind = SegmentKind::stand;
-  double duration_s = 0;   ///< s, stand only
-  uint32_t strides = 0;    ///< strides of the instrumented foot (straight, turn, stairs)
-  double length_m = 0;     ///< m, straight: whole segment (0: strides x gait stride);
-                           ///< turn: advance per stride
-  double angle_rad = 0;    ///< rad, turn only: total heading change, + left (counter-clockwise)
+  double duration_s = 0;     ///< s, stand only
+  uint32_t strides = 0;      ///< strides of the instrumented foot (straight, turn, stairs)
+  double length_m = 0;       ///< m, straight: whole segment (0: strides x gait stride);
+                             ///< turn: advance per stride
+  double angle_rad = 0;      ///< rad, turn only: total heading change, + left (counter-clockwise)
   int stairs_direction = 0;  ///< stairs only: +1 up, -1 down
 };
 
