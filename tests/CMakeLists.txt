@@ -2,8 +2,12 @@
 function(footnav_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "FOOTNAV_DATA=${FOOTNAV_DATA_DIR};FOOTNAV_BIN=$<TARGET_FILE:footnav>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
+  # Paths are compiled in (support/test_paths.hpp); the environment may override them.
+  target_compile_definitions(${name} PRIVATE FOOTNAV_DATA_DEFAULT="${FOOTNAV_DATA_DIR}"
+    FOOTNAV_BIN_BUILT="$<TARGET_FILE:footnav>")
+  add_dependencies(${name} footnav)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # The shared real recordings: FOOTNAV_DATA overrides the default ../shared/datasets.

@@ -1,5 +1,109 @@
-// placeholder: replaced by the real subcommand
+// footnav track: a recording in, the 3D trajectory, the steps and a summary out.
+#include <fmt/core.h>
+
+#include <memory>
+
 #include "commands.hpp"
+#include "footnav/io/trajectory_csv.hpp"
+#include "footnav/pipeline/track.hpp"
+#include "json_output.hpp"
+#include "reader_options.hpp"
+
 namespace footnav::app {
-void add_track(CLI::App& app, int* status) { (void)app; (void)status; }
+
+namespace {
+
+struct TrackArgs {
+  std::string input;
+  std::string trajectory_path;
+  std::string steps_path;
+  std::string summary_path;
+  std::string mag_cal_path;
+  std::string method = "paper";
+  bool no_mag = false;
+  bool quiet = false;
+  io::ReadOptions read;
+};
+
+int run_track(const TrackArgs& a) {
+  auto rec = io::read_recording(a.input, a.read);
+  if (!rec.ok()) {
+    print_error(rec.error().to_string());
+    return 1;
+  }
+  pipeline::TrackOptions options;
+  options.method = a.method;
+  options.use_magnetometer = !a.no_mag;
+  if (!a.mag_cal_path.empty()) {
+    auto cal = read_mag_calibration(a.mag_cal_path);
+    if (!cal.ok()) {
+      print_error(cal.error().to_string());
+      return 1;
+    }
+    options.mag_calibration = cal.value();
+  }
+  const pipeline::TrackResult result = pipeline::track(rec.value().samples, options);
+  const nlohmann::json summary = summary_json(result.summary, &rec.value().stats);
+
+  // Outputs: each all or nothing.
+  if (!a.trajectory_path.empty()) {
+    if (auto st = io::write_trajectory_csv(a.trajectory_path, result.poses); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
+  if (!a.steps_path.empty()) {
+    if (auto st = io::write_steps_csv(a.steps_path, result.steps); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
+  if (!a.summary_path.empty()) {
+    nlohmann::json doc = summary;
+    doc["input"]["path"] = a.input;
+    doc["input"]["format"] = rec.value().format;
+    doc["method"] = a.method;
+    if (auto st = write_json_file(a.summary_path, doc); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
+  for (const std::string& w : rec.value().stats.warnings) print_error("warning: " + w);
+  if (!a.quiet) {
+    const auto& s = result.summary;
+    fmt::print("{}: {} samples, {:.1f} s, format {}, method {}\n", a.input, s.samples, s.duration_s,
+               rec.value().format, a.method);
+    fmt::print("steps {}  distance {:.2f} m  final position [{:.3f}, {:.3f}, {:.3f}] m\n", s.steps,
+               s.distance_2d_m, s.final_position_m[0], s.final_position_m[1], s.final_position_m[2]);
+    fmt::print("return error 2D {:.3f} m  3D {:.3f} m", s.return_error_2d_m, s.return_error_3d_m);
+    if (s.distance_2d_m > 0) fmt::print("  ({:.2f} % of the distance)", 100 * s.return_error_2d_m / s.distance_2d_m);
+    fmt::print("\n");
+    const auto& f = s.faults;
+    if (f.nonfinite_samples + f.nonfinite_mag + f.repeated_timestamps + f.backward_timestamps + f.gaps > 0)
+      fmt::print("bridged: {} non-finite samples, {} non-finite magnetometer, {} repeated and {} backward timestamps, {} gaps\n",
+                 f.nonfinite_samples, f.nonfinite_mag, f.repeated_timestamps, f.backward_timestamps, f.gaps);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_track(CLI::App& app, int* status) {
+  auto args = std::make_shared<TrackArgs>();
+  CLI::App* cmd = app.add_subcommand("track", "Track a recording: trajectory, steps and summary");
+  cmd->add_option("recording", args->input, "Recording file")->required();
+  cmd->add_option("-o,--output", args->trajectory_path,
+                  "Trajectory CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step");
+  cmd->add_option("--steps", args->steps_path, "Steps CSV: one row per detected step");
+  cmd->add_option("--summary", args->summary_path, "Summary JSON");
+  cmd->add_option("--mag-cal", args->mag_cal_path, "Magnetometer calibration JSON (footnav calibrate-mag)");
+  cmd->add_option("--method", args->method, "Estimation method: paper")
+      ->check(CLI::IsMember({"paper"}))
+      ->capture_default_str();
+  cmd->add_flag("--no-mag", args->no_mag, "Ignore the magnetometer: heading from the gyro alone");
+  cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
+  add_reader_options(cmd, &args->read);
+  cmd->callback([args, status] { *status = run_track(*args); });
+}
+
 }  // namespace footnav::app

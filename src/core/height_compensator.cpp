@@ -4,9 +4,10 @@ namespace footnav::core {
 
 int HeightCompensator::classify(real vz_end_error, real vz_max, real vz_min) const {
   const auto& s = settings_;
-  const real f = s.feature == HeightFeature::kMinVerticalVelocity ? vz_min : vz_end_error;
+  const real f = vz_end_error;
   if ((f < s.t1_mps && vz_max > s.t2_mps) || vz_max > s.t3_mps) return 1;
   if (f < s.t1_mps && vz_max < s.t4_mps) return -1;
+  if (s.descent_rule && vz_min < -s.t3_mps) return -1;
   return 0;
 }
 

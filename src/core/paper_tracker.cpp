@@ -120,6 +120,7 @@ StepEvent PaperTracker::finish_step(double t_s, StepCorrection* correction) {
   ev.p_end_w = p_end;
   ev.velocity_error_w = e_v;
   ev.vz_max_mps = zupt_.vz_max_mps();
+  ev.vz_min_mps = zupt_.vz_min_mps();
   ev.height_class = s;
   ev.heading_rad = diag_.fused_heading_rad;
   *correction = c;

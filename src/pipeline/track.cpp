@@ -55,6 +55,8 @@ TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOption
   sum.steps = uint32_t(result.steps.size());
   for (const core::StepEvent& st : result.steps) sum.distance_2d_m += horizontal(st.p_end_w - st.p_start_w);
   sum.faults = tracker.faults();
+  sum.c1_segments = tracker.gait_detector().c1_segments();
+  sum.c2_segments = tracker.gait_detector().c2_segments();
   return result;
 }
 

@@ -21,7 +21,9 @@ TEST(HeadingFusion, ConvergesToTheCompassEq7) {
 }
 
 TEST(HeadingFusion, IntegralIsBoundedByT2AndErrorByT1Eq8) {
-  HeadingFusion f;
+  HeadingFusionSettings s;
+  s.outlier_policy = CompassOutlierPolicy::kClamp;  // the paper's limiter
+  HeadingFusion f(s);
   f.reset(0);
   // A disturbed compass 40 deg away for ten minutes.
   for (int i = 0; i < int(600 / kDt); ++i) {

@@ -14,7 +14,3 @@ target_link_libraries(eval_manifest_run_test PRIVATE footnav::eval)
 # The command through the built binary.
 footnav_add_test(eval_cli_test cli_eval_test.cpp)
 target_link_libraries(eval_cli_test PRIVATE footnav::io nlohmann_json::nlohmann_json)
-add_dependencies(eval_cli_test footnav)
-# The helper's FOOTNAV_BIN does not reach the test environment (the ';' splits the property
-# list), so the binary's path is also compiled in.
-target_compile_definitions(eval_cli_test PRIVATE FOOTNAV_EVAL_BIN="$<TARGET_FILE:footnav>")

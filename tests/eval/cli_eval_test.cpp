@@ -1,6 +1,8 @@
 // The `footnav eval` command end to end, through the built binary (env FOOTNAV_BIN).
 #include <gtest/gtest.h>
 
+#include "test_paths.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,10 +26,7 @@ fs::path work_dir() {
 }
 
 /// The footnav binary: env FOOTNAV_BIN, else the path the build compiled in.
-const char* footnav_bin() {
-  const char* env = std::getenv("FOOTNAV_BIN");
-  return env != nullptr ? env : FOOTNAV_EVAL_BIN;
-}
+std::string footnav_bin() { return footnav::test::footnav_binary(); }
 
 int run(const std::string& args, const fs::path& out) {
   const std::string cmd = std::string(footnav_bin()) + " eval " + args + " > " + out.string() + " 2>&1";

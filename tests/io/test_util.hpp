@@ -1,6 +1,8 @@
 // Test fixtures of footnav::io: a fresh temporary folder per test and small file writers.
 #pragma once
 
+#include "test_paths.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -40,11 +42,6 @@ class TempDir : public ::testing::Test {
 };
 
 /// The shared real recordings, or "" when absent (tests then skip).
-inline std::string data_dir() {
-  const char* env = std::getenv("FOOTNAV_DATA");
-  std::string d = env ? env : "../shared/datasets";
-  if (!std::filesystem::is_directory(d)) return {};
-  return d;
-}
+inline std::string data_dir() { return footnav::test::data_dir(); }
 
 }  // namespace footnav::io::test

@@ -9,5 +9,3 @@ target_link_libraries(sim_tests PRIVATE footnav::sim)
 
 # The subcommand, run as a program (FOOTNAV_BIN).
 footnav_add_test(sim_cli_tests cli_simulate_test.cpp)
-add_dependencies(sim_cli_tests footnav)
-target_compile_definitions(sim_cli_tests PRIVATE FOOTNAV_BIN_BUILT="$<TARGET_FILE:footnav>")

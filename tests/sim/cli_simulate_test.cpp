@@ -1,6 +1,8 @@
 // footnav simulate from the outside: exit codes and the files it writes.
 #include <gtest/gtest.h>
 
+#include "test_paths.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -10,15 +12,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string binary() {
-  const char* b = std::getenv("FOOTNAV_BIN");
-  if (b && *b) return b;
-#ifdef FOOTNAV_BIN_BUILT
-  return FOOTNAV_BIN_BUILT;  // the build tree's binary when the environment does not say
-#else
-  return "";
-#endif
-}
+std::string binary() { return footnav::test::footnav_binary(); }
 
 int run(const std::string& args) {
   const int rc = std::system((binary() + " " + args + " > /dev/null 2>&1").c_str());

@@ -30,7 +30,7 @@ struct HeadingFusionSettings {
   real ki_per_s = real(0.0002 / 0.006);        ///< 1/s, paper Eq. (7): 0.0002 per 6 ms fusion
   real error_limit_rad = real(20.0 * 3.14159265358979323846 / 180);     ///< T1 = 20 deg, Eq. (8)
   real integral_limit_rad = real(6.0 * 3.14159265358979323846 / 180);   ///< T2 = 6 deg, Eq. (8)
-  CompassOutlierPolicy outlier_policy = CompassOutlierPolicy::kClamp;
+  CompassOutlierPolicy outlier_policy = CompassOutlierPolicy::kReject;
   real timed_fusion_period_s = 120;            ///< s: quaternion reset period (paper: 2 min)
 };
 

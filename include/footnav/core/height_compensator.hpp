@@ -7,26 +7,21 @@
 // and then s = 0 forces the step's height change to zero, s = +1 uses b = 1.15 and s = -1
 // b = 0.58 in the vertical axis of Eq. (12).
 //
-// F is, in the paper, "E_vz, the vertical velocity error at the end of the step". Read
-// literally, a tracker whose integration is sound has |E_vz| far below 0.8 m/s, so no step
-// could ever be "down" and a descent would be erased. The thresholds only make physical
-// sense for the most negative vertical velocity of the step: a foot going down stairs drops
-// at more than 0.8 m/s and barely rises (V_zmax < 0.3), a foot going up rises fast. footnav
-// therefore uses F = V_zmin by default and keeps the literal reading selectable.
+// F is, in the paper, "E_vz, the vertical velocity error at the end of the step"; footnav
+// reads it so (F = E_vz). With a sound integration |E_vz| stays far below 0.8 m/s, so the
+// paper's down rule can never fire and a descent would be erased by the s = 0 branch. footnav
+// therefore adds the mirror image of the paper's own up rule "V_zmax > T3":
+//   s = -1 also when V_zmin < -T3  (the foot drops faster than it ever rises on level ground)
+// (descent_rule = false gives the printed rule alone).
 #pragma once
 
 #include "footnav/core/real.hpp"
 
 namespace footnav::core {
 
-enum class HeightFeature {
-  kMinVerticalVelocity,  ///< F = V_zmin over the step (default, see above)
-  kEndVelocityError,     ///< F = E_vz, the paper's text read literally
-};
-
 struct HeightCompensatorSettings {
   bool enabled = true;
-  HeightFeature feature = HeightFeature::kMinVerticalVelocity;
+  bool descent_rule = true;  ///< add s = -1 when V_zmin < -T3 (see above)
   real t1_mps = real(-0.8);  ///< m/s, Eq. (13)
   real t2_mps = real(0.75);  ///< m/s, Eq. (13)
   real t3_mps = real(1.2);   ///< m/s, Eq. (13)

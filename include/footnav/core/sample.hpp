@@ -38,6 +38,7 @@ struct StepEvent {
   Vec3 p_end_w;             ///< m, corrected foot position at the end of the swing
   Vec3 velocity_error_w;    ///< m/s, E_v: velocity at the end of the swing before correction
   real vz_max_mps = 0;      ///< m/s, V_zmax of Eq. (13)
+  real vz_min_mps = 0;      ///< m/s, the most negative vertical velocity of the swing
   int height_class = 0;     ///< s of Eq. (13): +1 up, -1 down, 0 level
   real heading_rad = 0;     ///< rad, fused yaw at the end of the step
 };

@@ -31,6 +31,8 @@ struct Summary {
   double return_error_2d_m = 0;            ///< first vs last stance position
   double return_error_3d_m = 0;
   core::TrackerFaults faults;              ///< samples skipped or bridged, by cause
+  uint32_t c1_segments = 0;                ///< motion segments by Eq. (9) alone (paper Table 1)
+  uint32_t c2_segments = 0;                ///< motion segments by Eq. (10) alone
 };
 
 struct TrackResult {

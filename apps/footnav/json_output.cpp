@@ -1,0 +1,74 @@
+#include "json_output.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "footnav/io/atomic_file.hpp"
+
+namespace footnav::app {
+
+io::Status write_json_file(const std::string& path, const nlohmann::json& doc) {
+  auto writer = io::AtomicFileWriter::open(path);
+  if (!writer.ok()) return writer.error();
+  writer.value().write(doc.dump(2));
+  writer.value().put('\n');
+  return writer.value().commit();
+}
+
+nlohmann::json summary_json(const pipeline::Summary& s, const io::ReadStats* stats) {
+  nlohmann::json j;
+  j["samples"] = s.samples;
+  j["duration_s"] = s.duration_s;
+  j["steps"] = s.steps;
+  j["distance_2d_m"] = s.distance_2d_m;
+  j["final_position_m"] = {s.final_position_m[0], s.final_position_m[1], s.final_position_m[2]};
+  j["return_error_2d_m"] = s.return_error_2d_m;
+  j["return_error_3d_m"] = s.return_error_3d_m;
+  j["faults"] = {{"nonfinite_samples", s.faults.nonfinite_samples},
+                 {"nonfinite_mag", s.faults.nonfinite_mag},
+                 {"repeated_timestamps", s.faults.repeated_timestamps},
+                 {"backward_timestamps", s.faults.backward_timestamps},
+                 {"gaps", s.faults.gaps}};
+  if (stats) {
+    j["input"] = {{"repeated_timestamps", stats->repeated_timestamps},
+                  {"gaps", stats->gaps},
+                  {"max_dt_s", stats->max_dt_s},
+                  {"nan_fields", stats->nan_fields},
+                  {"saturated_samples", stats->saturated_samples},
+                  {"dropped_lines", stats->dropped_lines}};
+  }
+  return j;
+}
+
+nlohmann::json mag_calibration_json(const core::MagCalibration& c) {
+  return {{"offset_uT", {c.offset_uT.x, c.offset_uT.y, c.offset_uT.z}},
+          {"scale", {c.scale.x, c.scale.y, c.scale.z}},
+          {"model", "mag_calibrated = (mag_raw + offset_uT) * scale, paper Eq. (1, 2)"}};
+}
+
+io::Result<core::MagCalibration> read_mag_calibration(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return io::IoError{path, 0, 0, "cannot open the magnetometer calibration file"};
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const nlohmann::json j = nlohmann::json::parse(buf.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    return io::IoError{path, 0, 0, "expected a JSON object with offset_uT and scale"};
+  core::MagCalibration cal;
+  const char* keys[2] = {"offset_uT", "scale"};
+  core::Vec3* dst[2] = {&cal.offset_uT, &cal.scale};
+  for (int k = 0; k < 2; ++k) {
+    const auto it = j.find(keys[k]);
+    if (it == j.end() || !it->is_array() || it->size() != 3)
+      return io::IoError{path, 0, 0, std::string("expected \"") + keys[k] + "\": [x, y, z]"};
+    for (int i = 0; i < 3; ++i) {
+      if (!(*it)[i].is_number() || !std::isfinite((*it)[i].get<double>()))
+        return io::IoError{path, 0, 0, std::string("\"") + keys[k] + "\" must hold three finite numbers"};
+      (*dst[k])[i] = (*it)[i].get<double>();
+    }
+  }
+  return cal;
+}
+
+}  // namespace footnav::app

@@ -1,0 +1,24 @@
+#include "reader_options.hpp"
+
+#include <fmt/core.h>
+
+#include <cstdio>
+
+namespace footnav::app {
+
+void add_reader_options(CLI::App* cmd, io::ReadOptions* o) {
+  std::string names = "auto";
+  for (const std::string& n : io::format_names()) names += "|" + n;
+  cmd->add_option("--format", o->format, "Recording format: " + names)->capture_default_str();
+  cmd->add_option("--sensor", o->sensor, "Sensor of a multi-sensor file (gaitmap-csv: left_sensor|right_sensor)");
+  cmd->add_option("--columns", o->columns,
+                  "generic-csv: 0-based field indices, e.g. t=0,ax=1,ay=2,az=3,gx=4,gy=5,gz=6[,mx=7,my=8,mz=9]");
+  cmd->add_option("--accel-unit", o->accel_unit, "generic-csv: g|m/s2")->capture_default_str();
+  cmd->add_option("--gyro-unit", o->gyro_unit, "generic-csv: deg/s|rad/s")->capture_default_str();
+  cmd->add_option("--mag-unit", o->mag_unit, "generic-csv: gauss|uT|mG")->capture_default_str();
+  cmd->add_option("--rate", o->rate_hz, "generic-csv: sample rate (Hz) when there is no time column");
+}
+
+void print_error(const std::string& message) { fmt::print(stderr, "footnav: {}\n", message); }
+
+}  // namespace footnav::app

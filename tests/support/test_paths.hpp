@@ -1,0 +1,26 @@
+// Where the tests find the shared real recordings and the built footnav binary.
+//
+// FOOTNAV_DATA (environment) overrides the folder the build was configured with
+// (../shared/datasets beside the repository); FOOTNAV_BIN overrides the built binary.
+#pragma once
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace footnav::test {
+
+/// The shared recordings folder, or "" when it is absent (tests then skip, saying so).
+inline std::string data_dir() {
+  const char* env = std::getenv("FOOTNAV_DATA");
+  const std::string d = (env != nullptr && *env) ? env : FOOTNAV_DATA_DEFAULT;
+  return std::filesystem::is_directory(d) ? d : std::string();
+}
+
+/// The footnav executable under test.
+inline std::string footnav_binary() {
+  const char* env = std::getenv("FOOTNAV_BIN");
+  return (env != nullptr && *env) ? env : FOOTNAV_BIN_BUILT;
+}
+
+}  // namespace footnav::test
