@@ -20,9 +20,20 @@ TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOption
   result.poses.reserve(samples.size());
   std::vector<core::real> dt_used;  // per pose, for replaying a step's correction
   dt_used.reserve(samples.size());
+  if (options.record_diagnostics) result.diagnostics.reserve(samples.size());
+  constexpr size_t kProgressEvery = size_t(1) << 16;
   for (const core::ImuSample& s : samples) {
     const core::TrackerOutput out = tracker.push(s);
     result.poses.push_back(out.pose);
+    if (options.record_diagnostics) {
+      const core::PaperTrackerDiagnostics& d = tracker.diagnostics();
+      result.diagnostics.push_back({float(d.gyro_heading_rad), float(d.compass_heading_rad),
+                                    float(d.fused_heading_rad), float(d.gait.accel_sq_filtered),
+                                    float(d.gait.gyro_sq_filtered),
+                                    settings.use_magnetometer && s.has_mag && d.initialised});
+    }
+    if (options.progress && result.poses.size() % kProgressEvery == 0)
+      options.progress(result.poses.size(), samples.size());
     dt_used.push_back(out.dt_s);
     if (out.step_ended) {
       // Make the step's provisional poses final (the core emits the correction once).
@@ -39,6 +50,8 @@ TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOption
       result.steps.push_back(out.step);
     }
   }
+
+  if (options.progress) options.progress(samples.size(), samples.size());
 
   Summary& sum = result.summary;
   sum.samples = samples.size();

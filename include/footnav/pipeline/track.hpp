@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,20 @@ struct TrackOptions {
   core::PaperTrackerSettings paper;        ///< settings of the paper's method
   std::optional<core::MagCalibration> mag_calibration;  ///< Eq. (1, 2) offsets and scales
   bool use_magnetometer = true;            ///< false: heading from the gyro alone
+  bool record_diagnostics = false;         ///< fill TrackResult::diagnostics (plots, reports)
+  /// Called now and then with (samples done, samples in all), e.g. for a progress bar.
+  std::function<void(uint64_t, uint64_t)> progress;
+};
+
+/// What the tracker saw at one sample (PaperTracker::diagnostics() after its push); float
+/// since these only feed plots and an hour at 1 kHz should stay small.
+struct SampleDiagnostics {
+  float gyro_heading_rad = 0;     ///< y of Eq. (7)
+  float compass_heading_rad = 0;  ///< c of Eq. (7)
+  float fused_heading_rad = 0;    ///< h of Eq. (7)
+  float accel_sq_filtered = 0;    ///< a_f^2 of Eq. (9), (m/s^2)^2
+  float gyro_sq_filtered = 0;     ///< w_f^2 of Eq. (10), (rad/s)^2
+  bool has_compass = false;       ///< compass_heading_rad is this sample's
 };
 
 struct Summary {
@@ -39,6 +54,7 @@ struct TrackResult {
   std::vector<core::Pose> poses;       ///< one per input sample, final
   std::vector<core::StepEvent> steps;  ///< one per detected step
   Summary summary;
+  std::vector<SampleDiagnostics> diagnostics;  ///< one per sample when record_diagnostics
 };
 
 TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOptions& options);
