@@ -5,7 +5,9 @@ add_library(footnav_core
   gait_detector.cpp
   heading_fusion.cpp
   height_compensator.cpp
+  hmc5883l.cpp
   mag_calibration.cpp
+  mpu6050.cpp
   paper_tracker.cpp
   tilt_compass.cpp
   zupt_smoother.cpp

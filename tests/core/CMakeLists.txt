@@ -9,6 +9,8 @@ footnav_add_test(footnav_core_tests
   test_zupt_smoother.cpp
   test_height_compensator.cpp
   test_paper_tracker.cpp
+  test_mpu6050.cpp
+  test_hmc5883l.cpp
 )
 target_link_libraries(footnav_core_tests PRIVATE footnav::core)
 
