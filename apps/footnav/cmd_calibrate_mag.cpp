@@ -17,6 +17,7 @@ struct CalibrateArgs {
   std::string input;
   std::string output;
   double min_half_range_uT = 10;
+  std::string model = "ellipsoid";
   io::ReadOptions read;
 };
 
@@ -40,9 +41,16 @@ int run_calibrate(const CalibrateArgs& a) {
         a.input, (hi.x - lo.x) / 2, (hi.y - lo.y) / 2, (hi.z - lo.z) / 2, a.min_half_range_uT));
     return 1;
   }
-  const core::MagCalibration cal = calibrator.calibration();
+  const bool ellipsoid = a.model == "ellipsoid";
+  const core::MagCalibration cal = calibrator.calibration(
+      ellipsoid ? core::MagCalibrationModel::kEllipsoid : core::MagCalibrationModel::kMinMax);
+  if (ellipsoid && cal.soft_iron.m[0][0] == 1 && cal.soft_iron.m[0][1] == 0 && cal.offset_uT.x == 0) {
+    print_error(a.input + ": the readings do not describe an ellipsoid (turn the sensor through more orientations)");
+    return 1;
+  }
   nlohmann::json doc = mag_calibration_json(cal);
   doc["samples"] = calibrator.samples();
+  doc["model"] = a.model;
   doc["source"] = a.input;
   if (auto st = write_json_file(a.output, doc); !st.ok()) {
     print_error(st.error().to_string());
@@ -62,6 +70,10 @@ void add_calibrate_mag(CLI::App& app, int* status) {
   cmd->add_option("recording", args->input, "Recording of the sensor turned through many orientations")->required();
   cmd->add_option("-o,--output", args->output, "Calibration JSON")->required();
   cmd->add_option("--min-half-range", args->min_half_range_uT, "uT each axis must swing either side")
+      ->capture_default_str();
+  cmd->add_option("--model", args->model,
+                  "minmax: paper Eq. (1, 2), per-axis offset and scale; ellipsoid: full soft-iron fit")
+      ->check(CLI::IsMember({"minmax", "ellipsoid"}))
       ->capture_default_str();
   add_reader_options(cmd, &args->read);
   cmd->callback([args, status] { *status = run_calibrate(*args); });

@@ -48,6 +48,7 @@ struct ReproduceArgs {
   double rate_hz = sim::kPaperRate_hz;
   std::string json_path;
   int jobs = 0;
+  std::string mag_model = "ellipsoid";
 };
 
 /// The return-to-start error: where the last step ended, against the start (the truth
@@ -62,7 +63,7 @@ struct Run {
   std::string error;
 };
 
-Run run_one(const std::string& id, uint64_t seed, double rate_hz) {
+Run run_one(const std::string& id, uint64_t seed, double rate_hz, core::MagCalibrationModel model) {
   Run run;
   const sim::SimulationResult cal_sim = sim::simulate("mag-calibration", seed, rate_hz);
   const sim::SimulationResult walk = sim::simulate(id, seed, rate_hz);
@@ -74,7 +75,7 @@ Run run_one(const std::string& id, uint64_t seed, double rate_hz) {
   for (const core::ImuSample& s : cal_sim.simulation.samples)
     if (s.has_mag) calibrator.update(s.mag_b);
   pipeline::TrackOptions options;
-  if (calibrator.ready()) options.mag_calibration = calibrator.calibration();
+  if (calibrator.ready()) options.mag_calibration = calibrator.calibration(model);
 
   const pipeline::TrackResult comp = pipeline::track(walk.simulation.samples, options);
   pipeline::TrackOptions no_comp = options;
@@ -123,13 +124,16 @@ int run_reproduce(const ReproduceArgs& a) {
   for (int j = 0; j < std::min(jobs, total); ++j)
     pool.emplace_back([&] {
       for (int i; (i = next++) < total;)
-        runs[size_t(i)] = run_one(kPaper[i / a.seeds].id, a.first_seed + uint64_t(i % a.seeds), a.rate_hz);
+        runs[size_t(i)] = run_one(kPaper[i / a.seeds].id, a.first_seed + uint64_t(i % a.seeds), a.rate_hz,
+                                  a.mag_model == "minmax" ? core::MagCalibrationModel::kMinMax
+                                                          : core::MagCalibrationModel::kEllipsoid);
     });
   for (auto& t : pool) t.join();
 
   nlohmann::json doc;
   doc["seeds"] = a.seeds;
   doc["rate_hz"] = a.rate_hz;
+  doc["mag_model"] = a.mag_model;
   doc["experiments"] = nlohmann::json::array();
   bool failed = false;
   for (int x = 0; x < 5; ++x) {
@@ -159,6 +163,8 @@ int run_reproduce(const ReproduceArgs& a) {
     doc["experiments"].push_back(exp);
   }
 
+  fmt::print("Simulated with the MPU-6050 / HMC5883L error model at {:.2f} Hz, magnetometer calibration: {}\n\n",
+             a.rate_hz, a.mag_model);
   fmt::print("Table 1: steps detected (median of {} seeds; paper in brackets)\n", a.seeds);
   fmt::print("{:<9} {:>11} {:>11} {:>11} {:>11}\n", "", "C1", "C2", "C", "true");
   for (const auto& e : doc["experiments"]) {
@@ -201,6 +207,10 @@ void add_reproduce(CLI::App& app, int* status) {
   cmd->add_option("--rate", args->rate_hz, "Sample rate, Hz (the paper: 6 ms)")->capture_default_str();
   cmd->add_option("--json", args->json_path, "Write the figures as JSON");
   cmd->add_option("-j,--jobs", args->jobs, "Threads (default: all cores)");
+  cmd->add_option("--mag-model", args->mag_model,
+                  "Magnetometer calibration before each walk: minmax (paper Eq. 1, 2) or ellipsoid")
+      ->check(CLI::IsMember({"minmax", "ellipsoid"}))
+      ->capture_default_str();
   cmd->callback([args, status] { *status = run_reproduce(*args); });
 }
 

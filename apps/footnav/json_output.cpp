@@ -42,9 +42,12 @@ nlohmann::json summary_json(const pipeline::Summary& s, const io::ReadStats* sta
 }
 
 nlohmann::json mag_calibration_json(const core::MagCalibration& c) {
+  nlohmann::json soft = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) soft.push_back({c.soft_iron.m[i][0], c.soft_iron.m[i][1], c.soft_iron.m[i][2]});
   return {{"offset_uT", {c.offset_uT.x, c.offset_uT.y, c.offset_uT.z}},
           {"scale", {c.scale.x, c.scale.y, c.scale.z}},
-          {"model", "mag_calibrated = (mag_raw + offset_uT) * scale, paper Eq. (1, 2)"}};
+          {"soft_iron", soft},
+          {"formula", "mag_calibrated = soft_iron * ((mag_raw + offset_uT) * scale)"}};
 }
 
 io::Result<core::MagCalibration> read_mag_calibration(const std::string& path) {
@@ -67,6 +70,20 @@ io::Result<core::MagCalibration> read_mag_calibration(const std::string& path) {
         return io::IoError{path, 0, 0, std::string("\"") + keys[k] + "\" must hold three finite numbers"};
       (*dst[k])[i] = (*it)[i].get<double>();
     }
+  }
+  if (const auto it = j.find("soft_iron"); it != j.end()) {
+    const bool shape = it->is_array() && it->size() == 3;
+    for (int i = 0; shape && i < 3; ++i) {
+      const auto& row = (*it)[i];
+      if (!row.is_array() || row.size() != 3)
+        return io::IoError{path, 0, 0, "\"soft_iron\" must be a 3 x 3 array of numbers"};
+      for (int k = 0; k < 3; ++k) {
+        if (!row[k].is_number() || !std::isfinite(row[k].get<double>()))
+          return io::IoError{path, 0, 0, "\"soft_iron\" must hold finite numbers"};
+        cal.soft_iron.m[i][k] = row[k].get<double>();
+      }
+    }
+    if (!shape) return io::IoError{path, 0, 0, "\"soft_iron\" must be a 3 x 3 array of numbers"};
   }
   return cal;
 }

@@ -2,6 +2,7 @@
 # no exceptions, no RTTI, no I/O: the flags below make the compiler hold us to it.
 add_library(footnav_core
   ahrs.cpp
+  ellipsoid_fit.cpp
   gait_detector.cpp
   heading_fusion.cpp
   height_compensator.cpp

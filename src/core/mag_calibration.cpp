@@ -5,6 +5,7 @@ namespace footnav::core {
 void MagCalibrator::reset() {
   min_ = max_ = Vec3{};
   samples_ = 0;
+  fit_.reset();
 }
 
 void MagCalibrator::update(const Vec3& m) {
@@ -18,6 +19,7 @@ void MagCalibrator::update(const Vec3& m) {
     }
   }
   ++samples_;
+  fit_.update(m);
 }
 
 bool MagCalibrator::ready() const {
@@ -27,9 +29,16 @@ bool MagCalibrator::ready() const {
   return true;
 }
 
-MagCalibration MagCalibrator::calibration() const {
+MagCalibration MagCalibrator::calibration(MagCalibrationModel model) const {
   MagCalibration cal;
   if (!ready()) return cal;
+  if (model == MagCalibrationModel::kEllipsoid) {
+    const EllipsoidFitResult fit = fit_.solve();
+    if (!fit.ok) return cal;
+    cal.offset_uT = -fit.centre_uT;
+    cal.soft_iron = fit.correction;
+    return cal;
+  }
   Vec3 half_range;
   for (int j = 0; j < 3; ++j) {
     cal.offset_uT[j] = -(max_[j] + min_[j]) / 2;  // Eq. (1)

@@ -19,7 +19,7 @@ TEST(GaitDetector, StillFootIsStance) {
 TEST(GaitDetector, C1AloneMarksMotionEq9) {
   GaitDetector g;
   // 9 m/s^2 of motion acceleration without rotation: only C1 fires.
-  for (int i = 0; i < 200; ++i) g.update(kStill_w + Vec3{9, 0, 0}, {0, 0, 0}, 0.005);
+  for (int i = 0; i < 200; ++i) g.update(kStill_w + Vec3{5, 0, 0}, {0, 0, 0}, 0.005);
   EXPECT_TRUE(g.diagnostics().c1);
   EXPECT_FALSE(g.diagnostics().c2);
   EXPECT_FALSE(g.stance());
@@ -27,17 +27,17 @@ TEST(GaitDetector, C1AloneMarksMotionEq9) {
 
 TEST(GaitDetector, C2AloneMarksMotionEq10) {
   GaitDetector g;
-  for (int i = 0; i < 200; ++i) g.update(kStill_w, {0, 1.0, 0}, 0.005);
+  for (int i = 0; i < 200; ++i) g.update(kStill_w, {0, 2.0, 0}, 0.005);
   EXPECT_FALSE(g.diagnostics().c1);
   EXPECT_TRUE(g.diagnostics().c2);
   EXPECT_FALSE(g.stance());
 }
 
 TEST(GaitDetector, ThresholdsAreThePapersInSI) {
-  // 400e5 LSB^2 at 8192 LSB/g and 22e5 LSB^2 at 32.8 LSB/(deg/s), converted.
+  // 400e5 LSB^2 at 16384 LSB/g and 22e5 LSB^2 at 16.4 LSB/(deg/s), converted.
   const GaitDetectorSettings s;
-  const double a = std::sqrt(400e5) / 8192 * 9.80665;
-  const double w = std::sqrt(22e5) / 32.8 * kDegToRad;
+  const double a = std::sqrt(400e5) / 16384 * 9.80665;
+  const double w = std::sqrt(22e5) / 16.4 * kDegToRad;
   EXPECT_NEAR(s.accel_threshold_mps2_sq, a * a, 0.01);
   EXPECT_NEAR(s.gyro_threshold_rad_s_sq, w * w, 0.001);
 }

@@ -5,10 +5,12 @@
 //   Eq. (9)   C1 = a_f^2 > T_a         Eq. (10)  C2 = w_f^2 > T_w
 //   Eq. (11)  moving = C1 || C2,  stance otherwise.
 // The paper's thresholds are in raw MPU-6050 counts squared, divided by 100000: 400 and 22.
-// Its full-scale ranges are not stated; footnav assumes the foot-mounting configuration
-// +-4 g (8192 LSB/g) and +-1000 deg/s (32.8 LSB/(deg/s)), which gives
-//   T_a = 400e5 LSB^2 -> (6324.6 / 8192 g)^2 = (0.772 g)^2 = (7.572 m/s^2)^2 = 57.33 (m/s^2)^2
-//   T_w = 22e5 LSB^2  -> (1483.2 / 32.8 deg/s)^2 = (45.22 deg/s)^2 = (0.7893 rad/s)^2 = 0.623 (rad/s)^2
+// Its full-scale ranges are not stated; footnav takes the configuration most STM32F103 +
+// MPU-6050 code of the time starts with, +-2 g (16384 LSB/g) and +-2000 deg/s (16.4 LSB/(deg/s)):
+//   T_a = 400e5 LSB^2 -> (6324.6 / 16384 g)^2 = (0.38602 g)^2 = (3.7856 m/s^2)^2 = 14.33 (m/s^2)^2
+//   T_w = 22e5 LSB^2  -> (1483.24 / 16.4 deg/s)^2 = (90.44 deg/s)^2 = (1.5785 rad/s)^2 = 2.492 (rad/s)^2
+// (The +-4 g / +-1000 deg/s reading, 57.3 and 0.623, detects the swing about 20 ms late on the
+// simulated gait and loses ~2.5 cm of height per stair step; see docs/paper-method.md.)
 // The removal of gravity is what makes "world frame" matter: |R a|^2 = |a|^2 otherwise.
 // The filter (unspecified in the paper) is a first-order low-pass whose coefficient comes
 // from the sample's own dt, so the detector behaves the same at any rate.
@@ -25,8 +27,8 @@
 namespace footnav::core {
 
 struct GaitDetectorSettings {
-  real accel_threshold_mps2_sq = real(57.33);   ///< (m/s^2)^2, paper Eq. (9): 400 x 1e5 LSB^2 at +-4 g
-  real gyro_threshold_rad_s_sq = real(0.623);   ///< (rad/s)^2, paper Eq. (10): 22 x 1e5 LSB^2 at +-1000 deg/s
+  real accel_threshold_mps2_sq = real(14.33);   ///< (m/s^2)^2, paper Eq. (9): 400 x 1e5 LSB^2 at +-2 g
+  real gyro_threshold_rad_s_sq = real(2.492);   ///< (rad/s)^2, paper Eq. (10): 22 x 1e5 LSB^2 at +-2000 deg/s
   real lowpass_cutoff_hz = real(5.0);           ///< Hz, first-order low-pass of both squares
   real min_stance_s = real(0.0);                ///< s, stance must last this long to end a swing
   real min_swing_s = real(0.0);                 ///< s, shorter swings are merged into stance

@@ -11,19 +11,27 @@
 
 #include <cstdint>
 
+#include "footnav/core/ellipsoid_fit.hpp"
 #include "footnav/core/vec3.hpp"
 
 namespace footnav::core {
 
-/// mag_calibrated = (mag_raw + offset_uT) * scale, component-wise.
+/// mag_calibrated = soft_iron * ((mag_raw + offset_uT) * scale), the product per component.
+/// The paper's model (Eq. 1, 2) leaves soft_iron at identity; the ellipsoid fit fills it.
 struct MagCalibration {
   Vec3 offset_uT{0, 0, 0};  ///< uT, Eq. (1)
   Vec3 scale{1, 1, 1};      ///< dimensionless, Eq. (2) resolved
+  Mat3 soft_iron = Mat3::identity();  ///< dimensionless, full correction (ellipsoid fit)
 
   Vec3 apply(const Vec3& mag_raw_uT) const {
     const Vec3 c = mag_raw_uT + offset_uT;
-    return {c.x * scale.x, c.y * scale.y, c.z * scale.z};
+    return soft_iron * Vec3{c.x * scale.x, c.y * scale.y, c.z * scale.z};
   }
+};
+
+enum class MagCalibrationModel {
+  kMinMax,     ///< paper Eq. (1, 2): per-axis offset and scale
+  kEllipsoid,  ///< least-squares ellipsoid: offset and full soft-iron matrix (beyond the paper)
 };
 
 struct MagCalibratorSettings {
@@ -44,13 +52,15 @@ class MagCalibrator {
   Vec3 maximum_uT() const { return max_; }
   /// True when every axis has swung at least min_half_range_uT either side of its centre.
   bool ready() const;
-  /// Eq. (1) and (2); an identity calibration until ready().
-  MagCalibration calibration() const;
+  /// Eq. (1) and (2), or the ellipsoid fit; an identity calibration until ready() (or when
+  /// the readings do not describe an ellipsoid).
+  MagCalibration calibration(MagCalibrationModel model = MagCalibrationModel::kMinMax) const;
 
  private:
   MagCalibratorSettings settings_;
   Vec3 min_{0, 0, 0}, max_{0, 0, 0};
   uint32_t samples_ = 0;
+  EllipsoidFit fit_;
 };
 
 }  // namespace footnav::core
