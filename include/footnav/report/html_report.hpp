@@ -1,0 +1,40 @@
+// The report of one recording: a single self-contained HTML page (styles, data and script
+// inline, nothing fetched) with the summary, the error metrics when truth is given, the top
+// view, an interactive 3D view (canvas, drag to rotate, wheel to zoom), height, heading, the
+// gait segmentation and the per-step table. On load the page checks itself and writes what it
+// drew into <pre id="selfcheck"> (step markers, steps in the summary, inked 3D pixels), which
+// the browser test reads.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "footnav/core/gait_detector.hpp"
+#include "footnav/eval/metrics.hpp"
+#include "footnav/eval/trajectory.hpp"
+#include "footnav/pipeline/track.hpp"
+
+namespace footnav::report {
+
+struct ReportData {
+  std::string title;
+  std::string recording_path;
+  std::string format;
+  std::string method = "paper";
+  const pipeline::TrackResult* result = nullptr;  ///< with diagnostics for heading and gait
+  core::GaitDetectorSettings gait;                ///< the thresholds the tracker used
+  const eval::Trajectory* truth = nullptr;        ///< in the estimate's frame, or null
+  std::string truth_label;                        ///< e.g. the truth file
+  eval::MetricList metrics;                       ///< errors against the truth
+  std::vector<std::string> warnings;              ///< from the reader
+  size_t max_points_3d = 20000;                   ///< drawn 3D points at most (decimated)
+};
+
+/// The whole page as text.
+std::string html_report(const ReportData& data);
+
+/// The JavaScript of the page (3D view and self-check), inlined at build time.
+std::string_view report_script();
+
+}  // namespace footnav::report

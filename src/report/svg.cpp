@@ -1,0 +1,132 @@
+#include "footnav/report/svg.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace footnav::report {
+
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string num(double v, int digits) {
+  if (!std::isfinite(v)) return "0";
+  std::string s = fmt::format("{:.{}f}", v, digits);
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+namespace {
+
+double nice_step(double span, int count) {
+  const double raw = span / std::max(1, count);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double r = raw / mag;
+  return (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * mag;
+}
+
+}  // namespace
+
+std::vector<double> nice_ticks(double lo, double hi, int count) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+  const double step = nice_step(hi - lo, count);
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step)
+    ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+  return ticks;
+}
+
+double nice_length(double at_most) {
+  if (!(at_most > 0) || !std::isfinite(at_most)) return 1;
+  const double mag = std::pow(10.0, std::floor(std::log10(at_most)));
+  const double r = at_most / mag;
+  return (r >= 5 ? 5 : r >= 2 ? 2 : 1) * mag;
+}
+
+double PlotFrame::px(double x) const {
+  return left + (x - x_lo) / (x_hi - x_lo) * width;
+}
+
+double PlotFrame::py(double y) const {
+  if (y_log) {
+    const double l = std::log10(std::clamp(y, y_lo, y_hi));
+    return top + height - (l - std::log10(y_lo)) / (std::log10(y_hi) - std::log10(y_lo)) * height;
+  }
+  return top + height - (y - y_lo) / (y_hi - y_lo) * height;
+}
+
+void draw_axes(std::string& out, const PlotFrame& f, std::string_view x_title,
+               std::string_view y_title) {
+  out += fmt::format(R"(<rect x="{}" y="{}" width="{}" height="{}" fill="#fff" stroke="#999"/>)",
+                     num(f.left), num(f.top), num(f.width), num(f.height));
+  out += R"(<g class="axes" font-size="11" fill="#444" stroke="none">)";
+  for (double t : nice_ticks(f.x_lo, f.x_hi, int(f.width / 90))) {
+    const double x = f.px(t);
+    out += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#e4e4e4"/>)", num(x),
+                       num(f.top), num(f.top + f.height));
+    out += fmt::format(R"(<text x="{}" y="{}" text-anchor="middle">{}</text>)", num(x),
+                       num(f.top + f.height + 14), num(t, 3));
+  }
+  std::vector<double> yt;
+  if (f.y_log) {
+    for (double d = std::floor(std::log10(f.y_lo)); d <= std::log10(f.y_hi) + 1e-9; d += 1)
+      if (std::pow(10.0, d) >= f.y_lo * (1 - 1e-9)) yt.push_back(std::pow(10.0, d));
+  } else {
+    yt = nice_ticks(f.y_lo, f.y_hi, std::max(2, int(f.height / 40)));
+  }
+  for (double t : yt) {
+    const double y = f.py(t);
+    out += fmt::format(R"(<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="#e4e4e4"/>)",
+                       num(f.left), num(y), num(f.left + f.width));
+    out += fmt::format(R"(<text x="{}" y="{}" text-anchor="end">{}</text>)", num(f.left - 4),
+                       num(y + 4), f.y_log ? fmt::format("{:g}", t) : num(t, 3));
+  }
+  out += fmt::format(R"(<text x="{}" y="{}" text-anchor="middle">{}</text>)",
+                     num(f.left + f.width / 2), num(f.top + f.height + 30), xml_escape(x_title));
+  out += fmt::format(R"~(<text transform="translate({},{}) rotate(-90)" text-anchor="middle">{}</text>)~",
+                     num(f.left - 38), num(f.top + f.height / 2), xml_escape(y_title));
+  out += "</g>";
+}
+
+void append_path(std::string& out, const std::vector<Point2>& points_px, std::string_view attrs) {
+  std::string d;
+  d.reserve(points_px.size() * 12);
+  bool pen_down = false;
+  for (const Point2& p : points_px) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+      pen_down = false;
+      continue;
+    }
+    d += pen_down ? 'L' : 'M';
+    d += num(p.x);
+    d += ',';
+    d += num(p.y);
+    pen_down = true;
+  }
+  if (d.empty()) return;
+  out += "<path d=\"";
+  out += d;
+  out += "\" ";
+  out += attrs;
+  out += "/>";
+}
+
+}  // namespace footnav::report
