@@ -3,11 +3,12 @@ add_executable(footnav
   cmd_calibrate_mag.cpp
   cmd_eval.cpp
   cmd_reproduce.cpp
+  cmd_report.cpp
   cmd_simulate.cpp
   cmd_track.cpp
   json_output.cpp
   reader_options.cpp
 )
-target_link_libraries(footnav PRIVATE footnav::core footnav::pipeline footnav::io footnav::sim footnav::eval
+target_link_libraries(footnav PRIVATE footnav::core footnav::pipeline footnav::io footnav::sim footnav::eval footnav::report
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 install(TARGETS footnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

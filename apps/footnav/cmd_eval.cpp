@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/io/trajectory_csv.hpp"
 #include "footnav/io/truth_csv.hpp"
+#include "footnav/report/manifest_report.hpp"
+#include "footnav/report/progress_bar.hpp"
 
 namespace footnav::app {
 
@@ -27,6 +30,7 @@ struct EvalArgs {
   std::string manifest;
   std::string method = "paper";
   std::string json;
+  std::string html;
   unsigned jobs = 0;
 };
 
@@ -94,7 +98,27 @@ int run_manifest(const EvalArgs& a) {
     fmt::print(stderr, "footnav eval: {}\n", m.error);
     return 1;
   }
-  const eval::ManifestResults r = eval::run_manifest(m.value, a.method, a.jobs);
+  report::ProgressBar bar =
+      report::ProgressBar::on_stderr("footnav eval", m.value.recordings.size());
+  eval::ManifestResults r;
+  if (a.html.empty()) {
+    r = eval::run_manifest_with(m.value, a.method, a.jobs, [&](const eval::RecordingEntry& e) {
+      eval::RecordingResult res = eval::evaluate_recording(e, a.method);
+      bar.advance();
+      return res;
+    });
+  } else {
+    // Each recording's report goes to OUT_reports/<id>.html, linked from the page.
+    const std::filesystem::path html(a.html);
+    const std::string folder = html.stem().string() + "_reports";
+    report::ManifestReport mr = report::run_manifest_report(
+        m.value, a.method, a.jobs, html.parent_path() / folder, folder + "/", [&] { bar.advance(); });
+    bar.finish();
+    for (const std::string& e : mr.errors) fmt::print(stderr, "footnav eval: {}\n", e);
+    if (!write_atomic(a.html, report::eval_page_html(mr, "footnav eval: " + a.manifest))) return 1;
+    r = std::move(mr.results);
+  }
+  bar.finish();
   fmt::print("{}", eval::format_table(r));
   if (!a.json.empty() && !write_atomic(a.json, eval::to_json_text(r))) return 1;
   return r.all_ok() ? 0 : 1;
@@ -115,6 +139,9 @@ void add_eval(CLI::App& app, int* status) {
   sub->add_option("--method", args->method, "Tracking method for --manifest")
       ->capture_default_str();
   sub->add_option("--json", args->json, "Write the results as JSON to this file");
+  sub->add_option("--html", args->html,
+                  "With --manifest: an HTML page (table, a top view per recording, links to "
+                  "each recording's report, written to <page>_reports/)");
   sub->add_option("--jobs", args->jobs, "Recordings in parallel (0: one per core)")
       ->capture_default_str();
   sub->callback([args, status] {

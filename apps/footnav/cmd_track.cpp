@@ -6,6 +6,8 @@
 #include "commands.hpp"
 #include "footnav/io/trajectory_csv.hpp"
 #include "footnav/pipeline/track.hpp"
+#include "footnav/io/atomic_file.hpp"
+#include "footnav/report/plots.hpp"
 #include "json_output.hpp"
 #include "reader_options.hpp"
 
@@ -18,6 +20,7 @@ struct TrackArgs {
   std::string trajectory_path;
   std::string steps_path;
   std::string summary_path;
+  std::string plot_path;
   std::string mag_cal_path;
   std::string method = "paper";
   bool no_mag = false;
@@ -68,6 +71,18 @@ int run_track(const TrackArgs& a) {
       return 1;
     }
   }
+  if (!a.plot_path.empty()) {
+    auto w = io::AtomicFileWriter::open(a.plot_path);
+    if (!w) {
+      print_error(w.error().to_string());
+      return 1;
+    }
+    w.value().write(report::track_plot_document(result, a.input));
+    if (auto st = w.value().commit(); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
   for (const std::string& w : rec.value().stats.warnings) print_error("warning: " + w);
   if (!a.quiet) {
     const auto& s = result.summary;
@@ -96,6 +111,8 @@ void add_track(CLI::App& app, int* status) {
                   "Trajectory CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step");
   cmd->add_option("--steps", args->steps_path, "Steps CSV: one row per detected step");
   cmd->add_option("--summary", args->summary_path, "Summary JSON");
+  cmd->add_option("--plot", args->plot_path,
+                  "SVG plot: top view with the steps, and the height profile with the floors");
   cmd->add_option("--mag-cal", args->mag_cal_path, "Magnetometer calibration JSON (footnav calibrate-mag)");
   cmd->add_option("--method", args->method, "Estimation method: paper")
       ->check(CLI::IsMember({"paper"}))

@@ -12,5 +12,6 @@ void add_track(CLI::App& app, int* status);
 void add_calibrate_mag(CLI::App& app, int* status);
 void add_eval(CLI::App& app, int* status);
 void add_reproduce(CLI::App& app, int* status);
+void add_report(CLI::App& app, int* status);
 
 }  // namespace footnav::app

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   footnav::app::add_calibrate_mag(app, &status);
   footnav::app::add_eval(app, &status);
   footnav::app::add_reproduce(app, &status);
+  footnav::app::add_report(app, &status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

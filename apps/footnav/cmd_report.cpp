@@ -1,0 +1,123 @@
+// footnav report: one self-contained HTML page about a tracked recording (plots, 3D view,
+// per-step table, summary, and with --truth the truth overlaid and the error metrics).
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "footnav/io/atomic_file.hpp"
+#include "footnav/pipeline/track.hpp"
+#include "footnav/report/html_report.hpp"
+#include "footnav/report/progress_bar.hpp"
+#include "footnav/report/truth.hpp"
+#include "json_output.hpp"
+#include "reader_options.hpp"
+
+namespace footnav::app {
+
+namespace {
+
+struct ReportArgs {
+  std::string input;
+  std::string output;
+  std::string truth;
+  std::string title;
+  std::string mag_cal_path;
+  std::string method = "paper";
+  bool no_mag = false;
+  bool quiet = false;
+  io::ReadOptions read;
+};
+
+int run_report(const ReportArgs& a) {
+  auto rec = io::read_recording(a.input, a.read);
+  if (!rec.ok()) {
+    print_error(rec.error().to_string());
+    return 1;
+  }
+  pipeline::TrackOptions options;
+  options.method = a.method;
+  options.use_magnetometer = !a.no_mag;
+  options.record_diagnostics = true;
+  if (!a.mag_cal_path.empty()) {
+    auto cal = read_mag_calibration(a.mag_cal_path);
+    if (!cal.ok()) {
+      print_error(cal.error().to_string());
+      return 1;
+    }
+    options.mag_calibration = cal.value();
+  }
+  std::optional<report::Truth> truth;
+  if (!a.truth.empty()) {
+    auto t = report::read_truth(a.truth);
+    if (!t) {
+      print_error(t.error);
+      return 1;
+    }
+    truth = std::move(t.value);
+  }
+  const size_t n = rec.value().samples.size();
+  // Only long recordings (over ~5 min at 200 Hz) take long enough to deserve a bar.
+  auto bar = std::make_unique<report::ProgressBar>(stderr, "tracking", n,
+                                                   n > 60000 && report::ProgressBar::is_terminal(stderr));
+  options.progress = [&bar](uint64_t done, uint64_t) { bar->update(done); };
+  const pipeline::TrackResult result = pipeline::track(rec.value().samples, options);
+  bar->finish();
+
+  report::ReportData data;
+  data.title = a.title.empty() ? std::filesystem::path(a.input).filename().string() : a.title;
+  data.recording_path = a.input;
+  data.format = rec.value().format;
+  data.method = a.method;
+  data.result = &result;
+  data.gait = options.paper.gait;
+  data.warnings = rec.value().stats.warnings;
+  if (data.warnings.size() > 20) data.warnings.resize(20);
+  eval::Trajectory drawn;
+  if (truth) {
+    drawn = report::truth_for_drawing(*truth, result.poses);
+    data.truth = &drawn;
+    data.truth_label = a.truth;
+    data.metrics = report::truth_metrics(*truth, result);
+  }
+  const std::string html = report::html_report(data);
+  auto w = io::AtomicFileWriter::open(a.output);
+  if (!w) {
+    print_error(w.error().to_string());
+    return 1;
+  }
+  w.value().write(html);
+  if (io::Status st = w.value().commit(); !st) {
+    print_error(st.error().to_string());
+    return 1;
+  }
+  if (!a.quiet)
+    fmt::print("{}: {} steps, {:.2f} m; report {} ({:.0f} kB)\n", a.input, result.summary.steps,
+               result.summary.distance_2d_m, a.output, double(html.size()) / 1024);
+  return 0;
+}
+
+}  // namespace
+
+void add_report(CLI::App& app, int* status) {
+  auto args = std::make_shared<ReportArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "report", "One self-contained HTML report of a recording: plots, 3D view, steps, summary");
+  cmd->add_option("recording", args->input, "Recording file")->required();
+  cmd->add_option("-o,--output", args->output, "HTML file to write")->required();
+  cmd->add_option("--truth", args->truth,
+                  "Truth to overlay and compare: simulator truth CSV or pyshoe .mat")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--title", args->title, "Page title (default: the recording's file name)");
+  cmd->add_option("--mag-cal", args->mag_cal_path, "Magnetometer calibration JSON (footnav calibrate-mag)");
+  cmd->add_option("--method", args->method, "Estimation method (as footnav track)")
+      ->capture_default_str();
+  cmd->add_flag("--no-mag", args->no_mag, "Ignore the magnetometer: heading from the gyro alone");
+  cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
+  add_reader_options(cmd, &args->read);
+  cmd->callback([args, status] { *status = run_report(*args); });
+}
+
+}  // namespace footnav::app
