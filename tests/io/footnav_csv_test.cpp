@@ -133,26 +133,15 @@ TEST_F(FootnavCsv, CutOffLastLineIsDroppedWithOneWarning) {
       << r.value().stats.warnings[0];
 }
 
-TEST_F(FootnavCsv, ParsesFasterThan200MBps) {
+TEST_F(FootnavCsv, LargeFileRoundTrips) {
+  // Speed is measured by the benchmarks; here only that a large file reads back whole.
   const auto in = random_samples(200000, true, 5);
   const std::string p = path("big.csv");
   ASSERT_TRUE(write_recording_csv(p, in).ok());
-  const double mb = double(std::filesystem::file_size(p)) / 1e6;
-  // Best of three: the machine is shared, the best run is the one least disturbed.
-  double s = 1e9;
-  Result<Recording> r = IoError{};
-  for (int k = 0; k < 3; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    r = read_footnav_csv(p);
-    s = std::min(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
+  const Result<Recording> r = read_footnav_csv(p);
   ASSERT_TRUE(r.ok());
-  EXPECT_EQ(r.value().samples.size(), in.size());
-  std::printf("footnav-csv: %.1f MB in %.3f s = %.0f MB/s\n", mb, s, mb / s);
-#ifdef NDEBUG
-  // The target is 200 MB/s (met on a quiet machine); half of it leaves room for a busy one.
-  EXPECT_GT(mb / s, 100.0);
-#endif
+  ASSERT_EQ(r.value().samples.size(), in.size());
+  EXPECT_EQ(r.value().samples.back().t_s, in.back().t_s);
 }
 
 }  // namespace

@@ -49,17 +49,14 @@ TEST_F(OutputCsv, TrajectoryRoundTripsToItsPrecision) {
   }
 }
 
-TEST_F(OutputCsv, TrajectoryWriterIsFast) {
-  const auto in = walk(1440000);  // an hour at 400 Hz
-  const std::string p = path("hour.csv");
-  const auto t0 = std::chrono::steady_clock::now();
+TEST_F(OutputCsv, LongTrajectoryIsWrittenWhole) {
+  // Speed is measured by the benchmarks; here only that a long output is complete.
+  const auto in = walk(200000);
+  const std::string p = path("long.csv");
   ASSERT_TRUE(write_trajectory_csv(p, in).ok());
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("trajectory: %zu rows in %.3f s (%.0f MB)\n", in.size(), s,
-              double(std::filesystem::file_size(p)) / 1e6);
-#ifdef NDEBUG
-  EXPECT_LT(s, 2.0);  // ~0.4 s on a quiet machine; the margin is for a busy one
-#endif
+  const auto back = read_trajectory_csv(p);
+  ASSERT_TRUE(back.ok());
+  EXPECT_EQ(back.value().size(), in.size());
 }
 
 TEST_F(OutputCsv, StepsHaveHeaderAndDisplacement) {
