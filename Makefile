@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 DEMO_DIR ?= $(BUILD)/demo
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench clean size firmware-test
 
 all: build
 
@@ -17,8 +17,26 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# The whole suite; it includes the qemu comparison (tests/firmware) when the cross tools are
+# installed (scripts/install-deps.sh --cross), and skips it otherwise.
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The core on the Cortex-M3 (docs/firmware.md). `make size` ends with the lines
+# "paper flash=N ram=N" and "eskf flash=N ram=N" (bytes, the tracker alone).
+TOOLCHAIN := $(CURDIR)/cmake/toolchains/arm-none-eabi.cmake
+FW_SIZE_DIR ?= $(BUILD)/firmware-size
+QEMU_ARM := $(shell command -v qemu-system-arm 2>/dev/null)
+size:
+	@command -v arm-none-eabi-g++ > /dev/null || { echo "size: no arm-none-eabi-g++, run scripts/install-deps.sh --cross" >&2; exit 1; }
+	@cmake -S firmware -B $(FW_SIZE_DIR) --toolchain $(TOOLCHAIN) -DCMAKE_BUILD_TYPE=Release > /dev/null
+	@cmake --build $(FW_SIZE_DIR) -j $(JOBS) > $(FW_SIZE_DIR)/build.log 2>&1 || { cat $(FW_SIZE_DIR)/build.log; exit 1; }
+	@cmake -DSIZE=arm-none-eabi-size -DQEMU=$(QEMU_ARM) -DDIR=$(abspath $(FW_SIZE_DIR)) -P firmware/size_report.cmake
+
+# The walk image under qemu against the host build (tests/firmware/test_qemu_vs_host.cpp).
+firmware-test: build
+	@command -v arm-none-eabi-g++ > /dev/null && test -n "$(QEMU_ARM)" || { echo "firmware-test: needs arm-none-eabi-g++ and qemu-system-arm, run scripts/install-deps.sh --cross" >&2; exit 1; }
+	@cd $(BUILD) && ctest --output-on-failure -R '^Firmware\.'
 
 demo: build
 	@scripts/demo.sh $(BUILD)/apps/footnav/footnav $(DEMO_DIR)

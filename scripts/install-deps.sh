@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages footnav builds with, only those that are missing.
-# Usage: scripts/install-deps.sh [extra-package ...]
+# Usage: scripts/install-deps.sh [--cross] [extra-package ...]
+#   --cross: also the Cortex-M3 tools (cross compiler, newlib, qemu) of `make size` and
+#   `make firmware-test`, and socat for driving `footnav stream` by hand.
 set -euo pipefail
+cross=()
+if [ "${1:-}" = "--cross" ]; then
+  shift
+  cross=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm socat)
+fi
 packages=(build-essential cmake pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev
-  libcli11-dev libmatio-dev libgtest-dev libgmock-dev libbenchmark-dev "$@")
+  libcli11-dev libmatio-dev libgtest-dev libgmock-dev libbenchmark-dev "${cross[@]}" "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,11 @@
+# Fails when an image links the heap (malloc, new, sbrk): the core promises none.
+execute_process(COMMAND ${NM} ${ELF} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${NM} ${ELF} failed")
+endif()
+foreach(sym malloc _malloc_r _sbrk _Znwj _Znaj)
+  string(REGEX MATCH "[ \t][TtWw] ${sym}\n" hit "${syms}")
+  if(hit)
+    message(FATAL_ERROR "${ELF}: links ${sym}, expected no heap in the firmware")
+  endif()
+endforeach()

@@ -1,0 +1,34 @@
+// The walk image: every sample of the embedded walk (generated at build time from the
+// simulator) is decoded and pushed through the tracker; the step events, the final pose and
+// the cost per sample go out over semihosting. tests/firmware compares them with the host.
+#include <cstdint>
+
+#include "board.hpp"
+#include "footnav/core/paper_tracker.hpp"
+#include "tracker_report.hpp"
+#include "walk_table.inc"  // kWalkConfig, kWalk[], kWalkSamples (generated)
+#if defined(FOOTNAV_FW_HAVE_ESKF)
+#include "footnav/core/eskf_tracker.hpp"
+#endif
+
+namespace {
+footnav::core::PaperTracker paper;
+#if defined(FOOTNAV_FW_HAVE_ESKF)
+footnav::core::EskfTracker eskf;
+#endif
+}  // namespace
+
+int main() {
+  using namespace footnav::fw;
+  cycle_counter_start();
+  const uint32_t ipt = instructions_per_1024_ticks();
+  Line().text("footnav-fw walk samples=").integer(kWalkSamples).text(" real_bytes=")
+      .integer(sizeof(footnav::core::real)).text(" instr_per_1024_ticks=").integer(ipt).send();
+  run_walk("paper", paper, kWalk, kWalkSamples, kWalkConfig, ipt);
+#if defined(FOOTNAV_FW_HAVE_ESKF)
+  run_walk("eskf", eskf, kWalk, kWalkSamples, kWalkConfig, ipt);
+#endif
+  Line().text("stack_peak_bytes=").integer(stack_used_bytes()).send();
+  Line().text("end").send();
+  return 0;
+}

@@ -1,0 +1,180 @@
+// The firmware (float, soft float, Cortex-M3 under qemu) against this host build (double) on
+// the same raw register bytes. What must agree, and why these tolerances:
+// - the same number of steps, each ending at the same sample (float rounding never moves a
+//   threshold crossing of Eq. 9-11 by more than one sample: allowed +-1 sample, 6 ms);
+// - each step's end position within 1 cm + 0.1 % of the distance walked so far, and the
+//   final position within 2 cm: float carries 24 bits (6e-8 relative), a 6 ms step of
+//   integration loses ~1e-7 m; over a 20 s walk that stays far below 1 mm unless a swing
+//   boundary moves by a sample, which shifts a step by at most v * dt ~ 1 cm;
+// - heading within 0.01 rad (float atan2 and the compass filter of Eq. 7-8).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "footnav/core/conventions.hpp"
+#include "footnav/core/paper_tracker.hpp"
+#include "walk_record.hpp"
+#include "walk_table.inc"
+#if defined(FOOTNAV_FW_HAVE_ESKF)
+#include "footnav/core/eskf_tracker.hpp"
+#endif
+
+namespace {
+
+struct StepLine {
+  int index = 0;
+  double t_end_s = 0, x = 0, y = 0, z = 0, heading = 0;
+  int height_class = 0;
+};
+struct WalkRun {
+  std::vector<StepLine> steps;
+  double final_t = 0, final_x = 0, final_y = 0, final_z = 0, final_yaw = 0;
+  int final_steps = -1;
+  long instr_per_sample = -1, instr_max = -1;
+};
+
+template <class Tracker>
+WalkRun run_host(Tracker& tracker) {
+  WalkRun r;
+  footnav::core::Pose last;
+  for (uint32_t i = 0; i < kWalkSamples; ++i) {
+    const auto out = tracker.push(footnav::fw::decode_record(kWalk[i], kWalkConfig));
+    last = out.pose;
+    if (out.step_ended) {
+      const auto& e = out.step;
+      r.steps.push_back({int(e.index), e.t_end_s, e.p_end_w.x, e.p_end_w.y, e.p_end_w.z,
+                         e.heading_rad, e.height_class});
+    }
+  }
+  r.final_t = last.t_s;
+  r.final_x = last.p_w.x;
+  r.final_y = last.p_w.y;
+  r.final_z = last.p_w.z;
+  r.final_yaw = last.q_b_to_w.to_euler().yaw;
+  r.final_steps = int(last.step);
+  return r;
+}
+
+#if defined(FOOTNAV_FW_WALK_ELF)
+std::string run_qemu() {
+  const std::string cmd = std::string(FOOTNAV_QEMU) +
+                          " -M lm3s6965evb -nographic -monitor none -serial none"
+                          " -semihosting-config enable=on,target=native -icount shift=0"
+                          " -kernel " FOOTNAV_FW_WALK_ELF " 2>&1";
+  std::string text;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    std::array<char, 4096> buf;
+    size_t n;
+    while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) text.append(buf.data(), n);
+    const int status = pclose(p);
+    EXPECT_EQ(status, 0) << "qemu exit status; output:\n" << text;
+  } else {
+    ADD_FAILURE() << "cannot run " << cmd;
+  }
+  return text;
+}
+
+WalkRun parse(const std::string& text, const std::string& name) {
+  WalkRun r;
+  std::istringstream in(text);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string kind;
+    ls >> kind;
+    if (kind == "begin") {
+      std::string n;
+      ls >> n;
+      inside = n == name;
+    } else if (!inside) {
+      continue;
+    } else if (kind == "step") {
+      StepLine s;
+      ls >> s.index >> s.t_end_s >> s.x >> s.y >> s.z >> s.heading >> s.height_class;
+      r.steps.push_back(s);
+    } else if (kind == "final") {
+      ls >> r.final_t >> r.final_x >> r.final_y >> r.final_z >> r.final_yaw >> r.final_steps;
+    } else if (kind == "cost") {
+      std::string n, a, b;
+      ls >> n >> a >> b;
+      r.instr_per_sample = std::stol(a.substr(a.find('=') + 1));
+      r.instr_max = std::stol(b.substr(b.find('=') + 1));
+      inside = false;
+    }
+  }
+  return r;
+}
+
+void compare(const WalkRun& host, const WalkRun& fw, const char* name) {
+  SCOPED_TRACE(name);
+  ASSERT_GT(host.steps.size(), 5u) << "the embedded walk should have steps";
+  ASSERT_EQ(fw.steps.size(), host.steps.size()) << "step count, float vs double";
+  const double period_s = 0.006 + 1e-6;
+  double walked_m = 0, px = 0, py = 0, max_diff_m = 0;
+  for (size_t i = 0; i < host.steps.size(); ++i) {
+    const StepLine& h = host.steps[i];
+    const StepLine& f = fw.steps[i];
+    walked_m += std::hypot(h.x - px, h.y - py);
+    px = h.x;
+    py = h.y;
+    EXPECT_EQ(f.index, h.index);
+    EXPECT_NEAR(f.t_end_s, h.t_end_s, period_s) << "step " << h.index;
+    const double tol = 0.01 + 0.001 * walked_m;
+    max_diff_m = std::max(max_diff_m, std::hypot(std::hypot(f.x - h.x, f.y - h.y), f.z - h.z));
+    EXPECT_NEAR(f.x, h.x, tol) << "step " << h.index;
+    EXPECT_NEAR(f.y, h.y, tol) << "step " << h.index;
+    EXPECT_NEAR(f.z, h.z, tol) << "step " << h.index;
+    EXPECT_NEAR(footnav::core::wrap_angle(footnav::core::real(f.heading - h.heading)), 0, 0.01)
+        << "step " << h.index;
+    EXPECT_EQ(f.height_class, h.height_class) << "step " << h.index;
+  }
+  EXPECT_EQ(fw.final_steps, host.final_steps);
+  EXPECT_NEAR(fw.final_t, host.final_t, 1e-6);
+  EXPECT_NEAR(std::hypot(fw.final_x - host.final_x, fw.final_y - host.final_y), 0, 0.02);
+  EXPECT_NEAR(fw.final_z, host.final_z, 0.02);
+  EXPECT_GT(fw.instr_per_sample, 0) << "the image reports its cost";
+  std::printf("%s: %zu steps, final (%.4f, %.4f, %.4f) m on the host, (%.4f, %.4f, %.4f) m on "
+              "the Cortex-M3, steps differ by %.2e m at most; %ld instructions per sample (max %ld)\n",
+              name, host.steps.size(), host.final_x, host.final_y, host.final_z, fw.final_x,
+              fw.final_y, fw.final_z, max_diff_m, fw.instr_per_sample, fw.instr_max);
+}
+#endif
+
+}  // namespace
+
+TEST(Firmware, WalkTableDecodesToAPlausibleWalk) {
+  // The table is the simulator's walk in raw counts: at rest the first sample reads ~1 g.
+  ASSERT_GT(kWalkSamples, 1000u);
+  const auto s = footnav::fw::decode_record(kWalk[0], kWalkConfig);
+  EXPECT_NEAR(s.accel_b.norm(), 9.80665, 0.3);
+  EXPECT_TRUE(s.has_mag);
+  EXPECT_GT(s.mag_b.norm(), 10.0);
+  EXPECT_LT(s.mag_b.norm(), 100.0);
+  EXPECT_NEAR(footnav::fw::decode_record(kWalk[1], kWalkConfig).t_s, 0.006, 1e-6);
+}
+
+TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
+#if !defined(FOOTNAV_FW_WALK_ELF)
+  GTEST_SKIP() << "no arm-none-eabi-g++ / qemu-system-arm at configure time "
+                  "(scripts/install-deps.sh --cross)";
+#else
+  footnav::core::PaperTracker tracker;
+  const WalkRun host = run_host(tracker);
+  const std::string text = run_qemu();
+  ASSERT_NE(text.find("real_bytes=4"), std::string::npos) << "the image runs the float core:\n" << text;
+  ASSERT_NE(text.find("\nend"), std::string::npos) << "the image ran to the end:\n" << text;
+  compare(host, parse(text, "paper"), "paper");
+#if defined(FOOTNAV_FW_HAVE_ESKF)
+  footnav::core::EskfTracker eskf;
+  const WalkRun host_eskf = run_host(eskf);
+  compare(host_eskf, parse(text, "eskf"), "eskf");
+#endif
+#endif
+}
