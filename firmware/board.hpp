@@ -26,7 +26,7 @@ uint32_t cycle_counter_now();
 inline uint32_t ticks_between(uint32_t start, uint32_t end) { return (start - end) & 0xFFFFFFu; }
 /// Emulated instructions per SysTick tick, measured on a loop of known length: under
 /// `qemu -icount shift=0` one instruction takes 1 ns of emulated time, so the ratio turns
-/// ticks into instructions. Returns ticks-per-1e6-instructions scaled (see board.cpp).
+/// ticks into instructions. Returns instructions per 1024 ticks (0 if the clock is off).
 uint32_t instructions_per_1024_ticks();
 
 /// A small line builder: text, integers, and fixed point (value * 10^digits, rounded).
