@@ -1,0 +1,190 @@
+// footnav::report without a browser: numbers and ticks, decimation, floors, the SVG's
+// well-formedness, the report's size for an hour of walking, and the progress bar.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <regex>
+#include <string>
+
+#include "footnav/report/decimate.hpp"
+#include "footnav/report/floors.hpp"
+#include "footnav/report/html_report.hpp"
+#include "footnav/report/plots.hpp"
+#include "footnav/report/progress_bar.hpp"
+#include "footnav/report/svg.hpp"
+#include "synthetic_walk.hpp"
+#include "xml_check.hpp"
+
+namespace fr = footnav::report;
+using footnav::test::synthetic_walk;
+using footnav::test::xml_fault;
+
+namespace {
+
+size_t count(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + what.size())) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(Svg, NumbersAndTicks) {
+  EXPECT_EQ(fr::num(12.50), "12.5");
+  EXPECT_EQ(fr::num(-0.04), "0");
+  EXPECT_EQ(fr::num(3.0), "3");
+  EXPECT_EQ(fr::num(NAN), "0");
+  const auto t = fr::nice_ticks(-3.2, 17.9, 5);
+  ASSERT_GE(t.size(), 3u);
+  EXPECT_GE(t.front(), -3.2);
+  EXPECT_LE(t.back(), 17.9);
+  const double step = t[1] - t[0];
+  for (size_t i = 1; i < t.size(); ++i) EXPECT_NEAR(t[i] - t[i - 1], step, 1e-9);
+  const double m = step / std::pow(10.0, std::floor(std::log10(step)));
+  EXPECT_TRUE(std::abs(m - 1) < 1e-9 || std::abs(m - 2) < 1e-9 || std::abs(m - 5) < 1e-9) << step;
+  EXPECT_DOUBLE_EQ(fr::nice_length(7.3), 5);
+  EXPECT_DOUBLE_EQ(fr::nice_length(0.031), 0.02);
+  EXPECT_EQ(fr::xml_escape("a<b & \"c\""), "a&lt;b &amp; &quot;c&quot;");
+}
+
+TEST(Decimate, StraightLineKeepsEndsAndCornerSurvives) {
+  std::vector<fr::Point2> line;
+  for (int i = 0; i <= 1000; ++i) line.push_back({double(i), 0});
+  for (int i = 1; i <= 1000; ++i) line.push_back({1000, double(i)});
+  const auto keep = fr::decimate_polyline(line, 0.5);
+  ASSERT_EQ(keep.size(), 3u);
+  EXPECT_EQ(keep.front(), 0u);
+  EXPECT_EQ(keep[1], 1000u);
+  EXPECT_EQ(keep.back(), line.size() - 1);
+  // A circle of radius 100 at 0.5 tolerance needs far fewer than its 10000 points, yet no
+  // chord may stray more than the tolerance: sagitta r(1 - cos(a/2)) <= 0.5.
+  std::vector<fr::Point2> circle;
+  for (int i = 0; i <= 10000; ++i) {
+    const double a = 2 * 3.14159265358979 * i / 10000;
+    circle.push_back({100 * std::cos(a), 100 * std::sin(a)});
+  }
+  const auto kc = fr::decimate_polyline(circle, 0.5);
+  EXPECT_LT(kc.size(), 200u);
+  EXPECT_GT(kc.size(), 20u);
+}
+
+TEST(Decimate, MinMaxBucketsKeepPeaks) {
+  std::vector<double> t, v;
+  for (int i = 0; i < 100000; ++i) {
+    t.push_back(i * 0.01);
+    v.push_back(i == 54321 ? 1e3 : std::sin(i * 0.001));
+  }
+  const auto idx = fr::min_max_buckets(t, v, 500);
+  EXPECT_LE(idx.size(), 1000u);
+  bool peak = false;
+  for (size_t k = 0; k < idx.size(); ++k) {
+    if (idx[k] == 54321) peak = true;
+    if (k > 0) EXPECT_LT(idx[k - 1], idx[k]);
+  }
+  EXPECT_TRUE(peak);
+}
+
+TEST(Floors, TwoLevelsJoinedByStairs) {
+  std::vector<double> t, z;
+  double h = 0;
+  for (int k = 0; k < 60; ++k) {
+    if (k >= 20 && k < 32) h += 0.34;  // 12 strides of stairs, 4.08 m
+    if (k >= 45 && k < 57) h -= 0.34;  // and back down
+    t.push_back(k);
+    z.push_back(h + 0.01 * std::sin(k));
+  }
+  const auto floors = fr::detect_floors(t, z);
+  ASSERT_EQ(floors.size(), 2u);
+  EXPECT_NEAR(floors[0].height_m, 0, 0.05);
+  EXPECT_NEAR(floors[1].height_m, 4.08, 0.05);
+  EXPECT_EQ(floors[0].visits.size(), 2u);  // before and after the upper floor
+  EXPECT_EQ(floors[1].visits.size(), 1u);
+  EXPECT_TRUE(fr::changes_height(z));
+  EXPECT_FALSE(fr::changes_height(std::vector<double>(10, 0.2)));
+}
+
+TEST(Plots, TrackPlotIsWellFormedXmlWithOneMarkerPerStep) {
+  const auto walk = synthetic_walk(120, 100, 12);
+  const std::string svg = fr::track_plot_document(walk, "walk <with> stairs & more");
+  EXPECT_EQ(xml_fault(svg), "");
+  EXPECT_EQ(count(svg, "class=\"step-marker\""), walk.steps.size());
+  EXPECT_EQ(count(svg, "class=\"start-marker\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"end-marker\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"scale-bar\""), 1u);
+  // It climbs 12 x 0.35 m: the height profile and two floors are drawn.
+  EXPECT_EQ(count(svg, "class=\"plot height\""), 1u);
+  EXPECT_EQ(count(svg, "class=\"floor\""), 2u);
+  // A walk on one level has no height profile.
+  const std::string flat = fr::track_plot_document(synthetic_walk(60, 100, 0), "flat");
+  EXPECT_EQ(xml_fault(flat), "");
+  EXPECT_EQ(count(flat, "class=\"plot height\""), 0u);
+}
+
+TEST(Plots, TopViewUsesOneScaleForBothAxes) {
+  // The square's sides are equal in metres, so they must be equal in pixels.
+  const auto walk = synthetic_walk(80, 100, 0);
+  const std::string svg = fr::top_view_svg(walk, nullptr, fr::TopViewOptions{});
+  std::regex re("class=\"step-marker\" cx=\"([-0-9.]+)\" cy=\"([-0-9.]+)\"");
+  double x_lo = 1e9, x_hi = -1e9, y_lo = 1e9, y_hi = -1e9;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it) {
+    const double x = std::stod((*it)[1]), y = std::stod((*it)[2]);
+    x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x), y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+  }
+  ASSERT_GT(x_hi - x_lo, 100);
+  EXPECT_NEAR((x_hi - x_lo) / (y_hi - y_lo), 1.0, 0.02);
+}
+
+TEST(HtmlReport, OneHourStaysUnderAFewMegabytes) {
+  const auto walk = synthetic_walk(3600, 200, 12);  // 720000 samples, ~3600 steps
+  fr::ReportData d;
+  d.title = "one hour";
+  d.result = &walk;
+  const std::string html = fr::html_report(d);
+  EXPECT_LT(html.size(), 3u << 20) << html.size();
+  std::printf("one hour, %zu samples, %zu steps: report %zu bytes\n", walk.poses.size(),
+              walk.steps.size(), html.size());
+  EXPECT_EQ(count(html, "class=\"step-marker\""), walk.steps.size());
+  const size_t t0 = html.find("<table id=\"steps\""), t1 = html.find("</table>", t0);
+  ASSERT_NE(t0, std::string::npos);
+  EXPECT_EQ(count(html.substr(t0, t1 - t0), "<tr><td>"), walk.steps.size());
+  // Self-contained: nothing to fetch.
+  EXPECT_EQ(count(html, "src=\"http"), 0u);
+  EXPECT_EQ(count(html, "href=\"http"), 0u);
+  EXPECT_EQ(count(html, "<link"), 0u);
+  // Every SVG in it is well-formed XML.
+  size_t svgs = 0;
+  for (size_t p = html.find("<svg"); p != std::string::npos; p = html.find("<svg", p + 1)) {
+    const size_t e = html.find("</svg>", p);
+    ASSERT_NE(e, std::string::npos);
+    EXPECT_EQ(xml_fault(std::string_view(html).substr(p, e + 6 - p)), "") << "svg " << svgs;
+    ++svgs;
+  }
+  EXPECT_GE(svgs, 5u);
+}
+
+TEST(ProgressBar, RendersAndStaysSilentWhenDisabled) {
+  EXPECT_EQ(fr::ProgressBar::render("eval", 3, 6, 1.23, 10), "eval [#####.....]  50 %  3/6  1.2 s");
+  EXPECT_EQ(fr::ProgressBar::render("x", 9, 0, 0, 4), "x [####] 100 %  0/0  0.0 s");
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  EXPECT_FALSE(fr::ProgressBar::is_terminal(f));
+  {
+    fr::ProgressBar off(f, "off", 10, false);
+    for (int i = 0; i < 10; ++i) off.advance();
+  }
+  EXPECT_EQ(std::ftell(f), 0L);
+  {
+    fr::ProgressBar on(f, "on", 4, true);
+    on.update(2);
+    on.update(1);  // ignored: not monotonic
+  }
+  std::rewind(f);
+  char buf[512] = {};
+  const size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  const std::string out(buf, n);
+  EXPECT_NE(out.find("on [#"), std::string::npos);
+  EXPECT_NE(out.find("100 %  4/4"), std::string::npos);
+  EXPECT_EQ(out.back(), '\n');
+}
