@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages footnav builds with, only those that are missing.
-# Usage: scripts/install-deps.sh [--cross] [extra-package ...]
+# Usage: scripts/install-deps.sh [--cross] [--browser] [extra-package ...]
 #   --cross: also the Cortex-M3 tools (cross compiler, newlib, qemu) of `make size` and
 #   `make firmware-test`, and socat for driving `footnav stream` by hand.
+#   --browser: also Chromium, for the report's headless-browser test and the screenshot script
+#   (the test skips without it).
 set -euo pipefail
 cross=()
-if [ "${1:-}" = "--cross" ]; then
+browser=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --cross) cross=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm socat) ;;
+    --browser) browser=(chromium fonts-dejavu-core) ;;
+    *) break ;;
+  esac
   shift
-  cross=(gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm socat)
-fi
+done
 packages=(build-essential cmake pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev
-  libcli11-dev libmatio-dev libgtest-dev libgmock-dev libbenchmark-dev "${cross[@]}" "$@")
+  libcli11-dev libmatio-dev libgtest-dev libgmock-dev libbenchmark-dev "${cross[@]}" "${browser[@]}" "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
