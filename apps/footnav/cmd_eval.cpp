@@ -17,6 +17,7 @@
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/io/trajectory_csv.hpp"
 #include "footnav/io/truth_csv.hpp"
+#include "footnav/pipeline/track.hpp"
 #include "footnav/report/manifest_report.hpp"
 #include "footnav/report/progress_bar.hpp"
 
@@ -29,6 +30,8 @@ struct EvalArgs {
   std::string truth;
   std::string manifest;
   std::string method = "paper";
+  bool smooth = false;
+  std::vector<std::string> compare;  ///< methods shown side by side
   std::string json;
   std::string html;
   unsigned jobs = 0;
@@ -92,12 +95,62 @@ int run_against_sim_truth(const EvalArgs& a) {
   return 0;
 }
 
-int run_manifest(const EvalArgs& a) {
-  auto m = eval::read_manifest(a.manifest);
+/// One table, a column per method: a row per (recording, metric) the recordings have.
+std::string format_comparison(const std::vector<eval::ManifestResults>& runs) {
+  std::string out = fmt::format("{:<27} {:<18}", "recording", "metric");
+  for (const auto& r : runs) out += fmt::format(" {:>12}", r.method);
+  out += "\n";
+  if (runs.empty()) return out;
+  const auto skip = [](const std::string& name) {
+    return name == "samples" || name == "duration_s" || name == "strides_true" || name == "matched_samples";
+  };
+  for (std::size_t i = 0; i < runs.front().recordings.size(); ++i) {
+    const eval::RecordingResult& first = runs.front().recordings[i];
+    for (const auto& kv : first.metrics) {
+      const std::string& name = kv.first;
+      if (skip(name)) continue;
+      out += fmt::format("{:<27} {:<18}", first.id, name);
+      for (const auto& r : runs) {
+        const auto& ms = r.recordings[i].metrics;
+        const auto it = std::find_if(ms.begin(), ms.end(), [&](const auto& m) { return m.first == name; });
+        out += it == ms.end() ? fmt::format(" {:>12}", "-") : fmt::format(" {:>12.3f}", it->second);
+      }
+      out += "\n";
+    }
+    for (const auto& r : runs)
+      if (!r.recordings[i].error.empty())
+        out += fmt::format("{:<27} error ({}): {}\n", first.id, r.method, r.recordings[i].error);
+  }
+  return out;
+}
+
+int run_comparison(const EvalArgs& a, const eval::Manifest& manifest) {
+  std::vector<eval::ManifestResults> runs;
+  bool ok = true;
+  for (const std::string& method : a.compare) {
+    runs.push_back(eval::run_manifest(manifest, method, a.jobs));
+    ok = ok && runs.back().all_ok();
+  }
+  fmt::print("{}", format_comparison(runs));
+  if (!a.json.empty()) {
+    std::string text = "[\n";
+    for (std::size_t k = 0; k < runs.size(); ++k)
+      text += eval::to_json_text(runs[k]) + (k + 1 < runs.size() ? ",\n" : "\n");
+    text += "]\n";
+    if (!write_atomic(a.json, text)) return 1;
+  }
+  return ok ? 0 : 1;
+}
+
+int run_manifest(const EvalArgs& args) {
+  auto m = eval::read_manifest(args.manifest);
   if (!m) {
     fmt::print(stderr, "footnav eval: {}\n", m.error);
     return 1;
   }
+  if (!args.compare.empty()) return run_comparison(args, m.value);
+  EvalArgs a = args;
+  if (a.smooth && a.method == "eskf") a.method = "eskf-smooth";
   report::ProgressBar bar =
       report::ProgressBar::on_stderr("footnav eval", m.value.recordings.size());
   eval::ManifestResults r;
@@ -136,8 +189,14 @@ void add_eval(CLI::App& app, int* status) {
       ->check(CLI::ExistingFile);
   sub->add_option("--manifest", args->manifest, "Recordings manifest (footnav-manifest/1)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--method", args->method, "Tracking method for --manifest")
+  sub->add_option("--method", args->method, "Tracking method for --manifest (footnav track --help)")
+      ->check(CLI::IsMember(pipeline::method_names()))
       ->capture_default_str();
+  sub->add_flag("--smooth", args->smooth, "With --method eskf: the RTS-smoothed ESKF (eskf-smooth)");
+  sub->add_option("--compare", args->compare,
+                  "Methods to run side by side, one column each (e.g. paper,eskf,eskf-smooth)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(pipeline::method_names()));
   sub->add_option("--json", args->json, "Write the results as JSON to this file");
   sub->add_option("--html", args->html,
                   "With --manifest: an HTML page (table, a top view per recording, links to "

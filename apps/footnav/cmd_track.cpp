@@ -22,7 +22,8 @@ struct TrackArgs {
   std::string summary_path;
   std::string plot_path;
   std::string mag_cal_path;
-  std::string method = "paper";
+  std::string method = "eskf";  // the best causal method
+  bool smooth = false;
   bool no_mag = false;
   bool quiet = false;
   io::ReadOptions read;
@@ -36,6 +37,7 @@ int run_track(const TrackArgs& a) {
   }
   pipeline::TrackOptions options;
   options.method = a.method;
+  options.smooth = a.smooth;
   options.use_magnetometer = !a.no_mag;
   if (!a.mag_cal_path.empty()) {
     auto cal = read_mag_calibration(a.mag_cal_path);
@@ -46,6 +48,10 @@ int run_track(const TrackArgs& a) {
     options.mag_calibration = cal.value();
   }
   const pipeline::TrackResult result = pipeline::track(rec.value().samples, options);
+  if (!result.error.empty()) {
+    print_error(result.error);
+    return 1;
+  }
   const nlohmann::json summary = summary_json(result.summary, &rec.value().stats);
 
   // Outputs: each all or nothing.
@@ -66,6 +72,7 @@ int run_track(const TrackArgs& a) {
     doc["input"]["path"] = a.input;
     doc["input"]["format"] = rec.value().format;
     doc["method"] = a.method;
+    doc["smooth"] = a.smooth;
     if (auto st = write_json_file(a.summary_path, doc); !st.ok()) {
       print_error(st.error().to_string());
       return 1;
@@ -114,9 +121,12 @@ void add_track(CLI::App& app, int* status) {
   cmd->add_option("--plot", args->plot_path,
                   "SVG plot: top view with the steps, and the height profile with the floors");
   cmd->add_option("--mag-cal", args->mag_cal_path, "Magnetometer calibration JSON (footnav calibrate-mag)");
-  cmd->add_option("--method", args->method, "Estimation method: paper")
-      ->check(CLI::IsMember({"paper"}))
+  cmd->add_option("--method", args->method,
+                  "Estimation method: eskf (zero-velocity-aided error-state Kalman filter), paper "
+                  "(Zheng & Peng 2016), eskf-smooth, or eskf-shoe|are|mag|mv|paperzv (detector variants)")
+      ->check(CLI::IsMember(pipeline::method_names()))
       ->capture_default_str();
+  cmd->add_flag("--smooth", args->smooth, "Rauch-Tung-Striebel smoothing of an ESKF method (offline)");
   cmd->add_flag("--no-mag", args->no_mag, "Ignore the magnetometer: heading from the gyro alone");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   add_reader_options(cmd, &args->read);

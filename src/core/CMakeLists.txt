@@ -2,6 +2,8 @@
 # no exceptions, no RTTI, no I/O: the flags below make the compiler hold us to it.
 add_library(footnav_core
   ahrs.cpp
+  eskf.cpp
+  eskf_tracker.cpp
   ellipsoid_fit.cpp
   gait_detector.cpp
   heading_fusion.cpp
@@ -11,6 +13,7 @@ add_library(footnav_core
   mpu6050.cpp
   paper_tracker.cpp
   tilt_compass.cpp
+  zero_velocity_detector.cpp
   zupt_smoother.cpp
 )
 add_library(footnav::core ALIAS footnav_core)

@@ -17,3 +17,9 @@ target_link_libraries(footnav_core_tests PRIVATE footnav::core)
 # Counts heap allocations with a replaced global operator new: its own executable.
 footnav_add_test(footnav_core_alloc_tests test_no_allocation.cpp)
 target_link_libraries(footnav_core_alloc_tests PRIVATE footnav::core)
+
+# The error-state Kalman filter, the zero-velocity detectors and their tracker.
+footnav_add_test(footnav_eskf_tests test_eskf.cpp)
+target_link_libraries(footnav_eskf_tests PRIVATE footnav::core footnav::sim)
+footnav_add_test(footnav_eskf_alloc_tests test_eskf_no_allocation.cpp)
+target_link_libraries(footnav_eskf_alloc_tests PRIVATE footnav::core)

@@ -10,15 +10,25 @@
 #include <string>
 #include <vector>
 
+#include "footnav/core/eskf_tracker.hpp"
 #include "footnav/core/mag_calibration.hpp"
 #include "footnav/core/paper_tracker.hpp"
 #include "footnav/core/sample.hpp"
 
 namespace footnav::pipeline {
 
+/// The method names track() accepts: "paper" (Zheng & Peng 2016), "eskf" (zero-velocity-aided
+/// error-state Kalman filter), "eskf-smooth" (the same, Rauch-Tung-Striebel smoothed, offline),
+/// and "eskf-<detector>" (shoe, are, mag, mv, paperzv: the ESKF with that zero-velocity
+/// statistic instead of the default SHOE).
+const std::vector<std::string>& method_names();
+bool is_method(const std::string& name);
+
 struct TrackOptions {
-  std::string method = "paper";           ///< "paper" (more to come)
+  std::string method = "paper";           ///< one of method_names()
+  bool smooth = false;                     ///< RTS-smooth an ESKF method (offline)
   core::PaperTrackerSettings paper;        ///< settings of the paper's method
+  core::EskfTrackerSettings eskf;          ///< settings of the ESKF methods
   std::optional<core::MagCalibration> mag_calibration;  ///< Eq. (1, 2) offsets and scales
   bool use_magnetometer = true;            ///< false: heading from the gyro alone
   bool record_diagnostics = false;         ///< fill TrackResult::diagnostics (plots, reports)
@@ -54,6 +64,7 @@ struct TrackResult {
   std::vector<core::Pose> poses;       ///< one per input sample, final
   std::vector<core::StepEvent> steps;  ///< one per detected step
   Summary summary;
+  std::string error;                   ///< empty on success (e.g. an unknown method otherwise)
   std::vector<SampleDiagnostics> diagnostics;  ///< one per sample when record_diagnostics
 };
 

@@ -1,0 +1,106 @@
+// The zero-velocity-aided error-state Kalman filter as one streaming tracker (the field's
+// standard since Foxlin 2005 and OpenShoe): start-up attitude from gravity in the first stance
+// -> strapdown prediction (eskf.hpp) -> zero-velocity detection (zero_velocity_detector.hpp)
+// -> on every stance sample a zero-velocity update (ZUPT) and a zero angular rate update
+// (ZARU) -> at the first stance after a level step, a height pseudo-measurement (the paper's
+// Eq. (13) height classes: a step whose height change is below level_step_max_m is level).
+//
+// Causal: push(sample) returns the filtered pose of that sample at once. Memory is fixed at
+// construction; push() never allocates. docs/eskf.md gives the equations and settings.
+#pragma once
+
+#include <cstdint>
+
+#include "footnav/core/eskf.hpp"
+#include "footnav/core/sample.hpp"
+#include "footnav/core/zero_velocity_detector.hpp"
+
+namespace footnav::core {
+
+struct EskfTrackerSettings {
+  EskfSettings filter;
+  ZeroVelocityDetectorSettings detector;
+  real reference_dt_s = real(0.01);          ///< s: the update noises below are per sample at this interval
+  real zupt_velocity_std_mps = real(0.015);  ///< m/s per sample at reference_dt_s (OpenShoe: 0.01)
+  /// Zero angular rate update in stance. Off: a walking foot rolls heel to toe during stance
+  /// (up to ~1 rad/s), and the ZARU then turns that rotation into gyro bias (on the real
+  /// recordings it multiplied the closed-loop errors by 10 to 60).
+  bool use_zaru = false;
+  real zaru_rate_std_rad_s = real(0.02);     ///< rad/s per sample at reference_dt_s: stance micro-rotation
+  bool use_level_aid = true;                 ///< height pseudo-measurement after level steps
+  real level_step_max_m = real(0.1);         ///< m: |height change| of a level step (a stair is >= 0.15 m)
+  real level_height_std_m = real(0.01);      ///< m per sample at reference_dt_s
+  real min_step_length_m = real(0);          ///< m: a swing moving the foot less (horizontally) is not a step
+  real init_duration_s = real(0.5);          ///< s of stillness averaged for attitude and gyro bias
+  real init_min_duration_s = real(0.1);      ///< s: initialise with less if the walk starts sooner
+  real max_dt_s = real(0.1);                 ///< s: a longer interval is a gap (counted, then bridged)
+};
+
+struct EskfTrackerFaults {
+  uint32_t nonfinite_samples = 0;    ///< NaN/Inf in accel or gyro: skipped, pose held
+  uint32_t repeated_timestamps = 0;  ///< dt == 0: not integrated
+  uint32_t backward_timestamps = 0;  ///< dt < 0: skipped
+  uint32_t gaps = 0;                 ///< dt > max_dt_s: integrated with max_dt_s
+  uint32_t rejected_updates = 0;     ///< singular innovation: update skipped
+};
+
+struct EskfTrackerOutput {
+  Pose pose;                 ///< filtered pose of this sample
+  bool step_ended = false;   ///< a step ended at this sample (first stance sample)
+  StepEvent step;            ///< valid when step_ended (p_end_w is the position at this sample)
+  real dt_s = 0;             ///< s: interval integrated (0 when the sample was not integrated)
+  bool filter_running = false;  ///< initialised and advanced at this sample
+};
+
+struct EskfTrackerDiagnostics {
+  bool initialised = false;
+  uint32_t zupts = 0;         ///< zero-velocity updates applied
+  uint32_t level_aids = 0;    ///< height pseudo-measurements applied
+  uint32_t short_swings = 0;  ///< swings shorter than min_swing_s (not steps)
+  ZeroVelocityDiagnostics detector;
+};
+
+class EskfTracker {
+ public:
+  explicit EskfTracker(const EskfTrackerSettings& settings = {});
+
+  void reset();
+  EskfTrackerOutput push(const ImuSample& sample);
+
+  const EskfTrackerSettings& settings() const { return settings_; }
+  const Eskf& filter() const { return filter_; }
+  const EskfTrackerDiagnostics& diagnostics() const { return diag_; }
+  const EskfTrackerFaults& faults() const { return faults_; }
+  uint32_t steps() const { return steps_; }
+  uint64_t samples() const { return samples_; }
+
+ private:
+  void initialise();
+  void stance_updates(const ImuSample& s, real dt_s, bool first_stance_sample);
+
+  EskfTrackerSettings settings_;
+  Eskf filter_;
+  ZeroVelocityDetector detector_;
+  EskfTrackerDiagnostics diag_;
+  EskfTrackerFaults faults_;
+
+  Vec3 init_accel_sum_, init_gyro_sum_;
+  uint32_t init_count_ = 0;
+  real init_still_s_ = 0;
+
+  bool have_time_ = false;
+  double last_t_s_ = 0;
+  uint64_t samples_ = 0;
+  bool in_swing_ = false;
+  uint32_t steps_ = 0;
+  bool level_ref_valid_ = false;
+  real level_ref_z_m_ = 0;   ///< m: height of the stance the current level reference belongs to
+  bool level_active_ = false;  ///< the current stance follows a level step
+  Vec3 step_start_w_;
+  double step_start_t_s_ = 0;
+  uint64_t step_first_sample_ = 0;
+  real vz_max_ = 0, vz_min_ = 0;
+  Pose last_pose_;
+};
+
+}  // namespace footnav::core

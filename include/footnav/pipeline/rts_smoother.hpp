@@ -1,0 +1,48 @@
+// Whole-walk Rauch-Tung-Striebel smoother over the error-state Kalman filter (offline).
+//
+// Rauch, Tung, Striebel (AIAA J. 1965); for the error-state form, Sola (2017) Sec. 7 and
+// Colomar, Nilsson, Handel (IPIN 2012, OpenShoe's smoothed ZUPT navigation). The forward pass
+// records, per integrated sample k, the posterior nominal state x_k, P_k+, the prior P_k- and
+// the transition F_k that led to it, and the correction d_k its updates injected. Backward:
+//   e_N = 0;  e_k = P_k+ F_{k+1}^T (P_{k+1}-)^-1 (e_{k+1} + d_{k+1});  x_k^s = x_k (+) e_k
+// (the filter's error means are zero about its own nominal states, so the smoothed error is
+// the gain times the smoothed error of the next sample expressed about that sample's prior).
+// Memory: about 3.7 kB per sample (two 15x15 covariances); allocates, so it lives here and not
+// in the core.
+#pragma once
+
+#include <vector>
+
+#include "footnav/core/eskf.hpp"
+
+namespace footnav::pipeline {
+
+struct SmoothedState {
+  core::Vec3 p_w, v_w;
+  core::Quat q_b_to_w;
+};
+
+class RtsSmoother {
+ public:
+  void reserve(std::size_t n) { records_.reserve(n); }
+  /// Records the filter's state after a sample it integrated (predict + its updates).
+  void push(const core::Eskf& filter);
+  std::size_t size() const { return records_.size(); }
+  /// The smoothed states, one per push(), in order. Samples whose covariance is not
+  /// positive definite keep the filtered state (counted in failures()).
+  std::vector<SmoothedState> smooth();
+  std::size_t failures() const { return failures_; }
+
+ private:
+  struct Record {
+    core::Vec3 p_w, v_w, ba_b, bg_b;
+    core::Quat q_b_to_w;
+    core::EskfMatrix p_post, p_prior;
+    core::EskfTransition transition;
+    core::EskfVector correction;
+  };
+  std::vector<Record> records_;
+  std::size_t failures_ = 0;
+};
+
+}  // namespace footnav::pipeline

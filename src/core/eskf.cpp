@@ -1,0 +1,190 @@
+// 15-state error-state Kalman filter (Sola 2017, Sec. 5 and 7; OpenShoe, Nilsson et al. 2012).
+#include "footnav/core/eskf.hpp"
+
+#include "footnav/core/conventions.hpp"
+
+namespace footnav::core {
+
+namespace {
+
+// Rows [r0, r0+3) of M += B * rows [s0, s0+3) of M, for all 15 columns.
+void add_block_rows(EskfMatrix* M, int r0, const Mat3& B, int s0) {
+  for (int j = 0; j < kEskfStates; ++j) {
+    const real x0 = M->a[s0][j], x1 = M->a[s0 + 1][j], x2 = M->a[s0 + 2][j];
+    for (int i = 0; i < 3; ++i)
+      M->a[r0 + i][j] += B.m[i][0] * x0 + B.m[i][1] * x1 + B.m[i][2] * x2;
+  }
+}
+
+// Joseph-form tail shared by both updates: given A = (I - K H) P and the column A H^T,
+// P = A - (A H^T) K^T + K R K^T (here with R = noise of each of the m rows, K 15 x m).
+template <int M>
+void joseph_finish(const EskfMatrix& A, const Matrix<kEskfStates, M>& AHt,
+                   const Matrix<kEskfStates, M>& K, const real (&noise)[M], EskfMatrix* P) {
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = 0; j < kEskfStates; ++j) {
+      real s = A.a[i][j];
+      for (int k = 0; k < M; ++k) s += -AHt.a[i][k] * K.a[j][k] + K.a[i][k] * noise[k] * K.a[j][k];
+      P->a[i][j] = s;
+    }
+  P->symmetrize();
+}
+
+}  // namespace
+
+void eskf_apply_transition(const EskfTransition& tr, EskfMatrix* M) {
+  // F = I + [dt I at (p, v)], [-[f_w]x dt at (v, theta)], [-R dt at (v, ba)], [-R dt at (theta, bg)].
+  // Rows in the order p, v, theta so each reads rows not yet modified.
+  const real dt = tr.dt_s;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < kEskfStates; ++j) M->a[kEskfP + i][j] += dt * M->a[kEskfV + i][j];
+  const Mat3 minus_skew_f = Mat3::skew(tr.f_w) * (-dt);
+  const Mat3 minus_r = tr.r_b_to_w * (-dt);
+  add_block_rows(M, kEskfV, minus_skew_f, kEskfTheta);
+  add_block_rows(M, kEskfV, minus_r, kEskfBa);
+  add_block_rows(M, kEskfTheta, minus_r, kEskfBg);
+}
+
+void eskf_propagate_covariance(const EskfTransition& tr, EskfMatrix* P) {
+  eskf_apply_transition(tr, P);     // F P
+  EskfMatrix t = P->transposed();   // (F P)^T = P F^T
+  eskf_apply_transition(tr, &t);    // F P F^T (symmetric)
+  *P = t;
+  P->symmetrize();
+}
+
+Eskf::Eskf(const EskfSettings& settings) : settings_(settings) { reset(Quat::identity(), Vec3{}); }
+
+void Eskf::reset(const Quat& q_b_to_w, const Vec3& gyro_bias_b) {
+  p_w_ = v_w_ = ba_ = Vec3{};
+  bg_ = gyro_bias_b;
+  q_ = q_b_to_w.normalized();
+  P_ = EskfMatrix{};
+  const EskfSettings& s = settings_;
+  for (int i = 0; i < 3; ++i) {
+    P_.a[kEskfP + i][kEskfP + i] = s.init_position_std_m * s.init_position_std_m;
+    P_.a[kEskfV + i][kEskfV + i] = s.init_velocity_std_mps * s.init_velocity_std_mps;
+    P_.a[kEskfBa + i][kEskfBa + i] = s.init_accel_bias_std_mps2 * s.init_accel_bias_std_mps2;
+    P_.a[kEskfBg + i][kEskfBg + i] = s.init_gyro_bias_std_rad_s * s.init_gyro_bias_std_rad_s;
+  }
+  P_.a[kEskfTheta][kEskfTheta] = P_.a[kEskfTheta + 1][kEskfTheta + 1] =
+      s.init_tilt_std_rad * s.init_tilt_std_rad;
+  P_.a[kEskfTheta + 2][kEskfTheta + 2] = s.init_yaw_std_rad * s.init_yaw_std_rad;
+  P_prior_ = P_;
+  transition_ = EskfTransition{Mat3::identity(), Vec3{}, 0};
+  correction_ = EskfVector{};
+}
+
+void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
+  correction_ = EskfVector{};
+  const Vec3 f_b = accel_b - ba_;
+  const Vec3 w_b = gyro_b - bg_;
+  // Attitude: q <- q (x) Exp(w dt) (Sola Eq. 260c); the specific force is rotated with the
+  // mid-interval attitude, second order in dt.
+  const Quat q_mid = (q_ * Quat::from_rotation_vector(w_b * (dt / 2))).normalized();
+  const Vec3 f_w = q_mid.rotate(f_b);
+  const Vec3 a_w = f_w + kGravity_w;
+  p_w_ += v_w_ * dt + a_w * (dt * dt / 2);
+  v_w_ += a_w * dt;
+  q_ = (q_ * Quat::from_rotation_vector(w_b * dt)).normalized();
+
+  transition_ = EskfTransition{q_mid.to_matrix(), f_w, dt};
+  eskf_propagate_covariance(transition_, &P_);
+
+  // Process noise from continuous densities (rate independent). White specific force
+  // integrates into velocity (dt) and position (dt^3/3, cross dt^2/2); isotropic noise stays
+  // isotropic in the world frame.
+  const EskfSettings& s = settings_;
+  const real qa = s.accel_noise_density * s.accel_noise_density;
+  const real qg = s.gyro_noise_density * s.gyro_noise_density;
+  const real qba = s.accel_bias_walk * s.accel_bias_walk;
+  const real qbg = s.gyro_bias_walk * s.gyro_bias_walk;
+  for (int i = 0; i < 3; ++i) {
+    P_.a[kEskfP + i][kEskfP + i] += qa * dt * dt * dt / 3;
+    P_.a[kEskfP + i][kEskfV + i] += qa * dt * dt / 2;
+    P_.a[kEskfV + i][kEskfP + i] += qa * dt * dt / 2;
+    P_.a[kEskfV + i][kEskfV + i] += qa * dt;
+    P_.a[kEskfTheta + i][kEskfTheta + i] += qg * dt;
+    P_.a[kEskfBa + i][kEskfBa + i] += qba * dt;
+    P_.a[kEskfBg + i][kEskfBg + i] += qbg * dt;
+  }
+  P_prior_ = P_;
+}
+
+bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
+  Mat3 S = P_.block3(o, o);
+  for (int i = 0; i < 3; ++i) S.m[i][i] += noise_var[i];
+  Mat3 S_inv;
+  if (!invert3(S, &S_inv)) return false;
+  // K = P H^T S^-1, with P H^T the three columns at o.
+  Matrix<kEskfStates, 3> PHt, K;
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int k = 0; k < 3; ++k) PHt.a[i][k] = P_.a[i][o + k];
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int k = 0; k < 3; ++k)
+      K.a[i][k] = PHt.a[i][0] * S_inv.m[0][k] + PHt.a[i][1] * S_inv.m[1][k] + PHt.a[i][2] * S_inv.m[2][k];
+  EskfVector dx;
+  for (int i = 0; i < kEskfStates; ++i)
+    dx.a[i][0] = K.a[i][0] * residual.x + K.a[i][1] * residual.y + K.a[i][2] * residual.z;
+  if (!dx.is_finite()) return false;
+
+  // A = (I - K H) P = P - K P[o..o+3, :]
+  EskfMatrix A = P_;
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = 0; j < kEskfStates; ++j)
+      A.a[i][j] -= K.a[i][0] * P_.a[o][j] + K.a[i][1] * P_.a[o + 1][j] + K.a[i][2] * P_.a[o + 2][j];
+  Matrix<kEskfStates, 3> AHt;
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int k = 0; k < 3; ++k) AHt.a[i][k] = A.a[i][o + k];
+  const real noise[3] = {noise_var.x, noise_var.y, noise_var.z};
+  joseph_finish<3>(A, AHt, K, noise, &P_);
+  inject(dx);
+  return true;
+}
+
+bool Eskf::update_scalar(const EskfVector& h, real residual, real noise_var) {
+  EskfVector Ph;  // P h^T
+  for (int i = 0; i < kEskfStates; ++i) {
+    real s = 0;
+    for (int j = 0; j < kEskfStates; ++j) s += P_.a[i][j] * h.a[j][0];
+    Ph.a[i][0] = s;
+  }
+  real S = noise_var;
+  for (int i = 0; i < kEskfStates; ++i) S += h.a[i][0] * Ph.a[i][0];
+  if (!(S > real(0)) || !std::isfinite(S)) return false;
+  EskfVector K, dx;
+  for (int i = 0; i < kEskfStates; ++i) {
+    K.a[i][0] = Ph.a[i][0] / S;
+    dx.a[i][0] = K.a[i][0] * residual;
+  }
+  EskfMatrix A = P_;  // P - K (h P), with h P = (P h^T)^T
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = 0; j < kEskfStates; ++j) A.a[i][j] -= K.a[i][0] * Ph.a[j][0];
+  EskfVector AHt;
+  for (int i = 0; i < kEskfStates; ++i) {
+    real s = 0;
+    for (int j = 0; j < kEskfStates; ++j) s += A.a[i][j] * h.a[j][0];
+    AHt.a[i][0] = s;
+  }
+  const real noise[1] = {noise_var};
+  joseph_finish<1>(A, AHt, K, noise, &P_);
+  inject(dx);
+  return true;
+}
+
+void Eskf::inject(const EskfVector& dx, Vec3* p_w, Vec3* v_w, Quat* q, Vec3* ba, Vec3* bg) {
+  *p_w += Vec3{dx.a[0][0], dx.a[1][0], dx.a[2][0]};
+  *v_w += Vec3{dx.a[3][0], dx.a[4][0], dx.a[5][0]};
+  // Global attitude error: R_true = Exp(dtheta) R (Sola Eq. 282 with the world-frame error).
+  *q = (Quat::from_rotation_vector({dx.a[6][0], dx.a[7][0], dx.a[8][0]}) * *q).normalized();
+  *ba += Vec3{dx.a[9][0], dx.a[10][0], dx.a[11][0]};
+  *bg += Vec3{dx.a[12][0], dx.a[13][0], dx.a[14][0]};
+}
+
+void Eskf::inject(const EskfVector& dx) {
+  inject(dx, &p_w_, &v_w_, &q_, &ba_, &bg_);
+  for (int i = 0; i < kEskfStates; ++i) correction_.a[i][0] += dx.a[i][0];
+  // The reset Jacobian I - [dtheta/2]x is left out: dtheta is small after every update.
+}
+
+}  // namespace footnav::core

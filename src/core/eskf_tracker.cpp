@@ -1,0 +1,211 @@
+// Zero-velocity-aided ESKF tracker (Foxlin 2005; Nilsson et al. 2012; docs/eskf.md).
+#include "footnav/core/eskf_tracker.hpp"
+
+#include <cmath>
+
+#include "footnav/core/conventions.hpp"
+
+namespace footnav::core {
+
+namespace {
+
+bool finite_sample(const ImuSample& s) { return s.accel_b.is_finite() && s.gyro_b.is_finite(); }
+
+/// Roll and pitch that turn the mean specific force to +z (zero yaw): the first stance.
+Quat attitude_from_gravity(const Vec3& accel_mean_b) {
+  const Vec3 up_b = accel_mean_b.normalized();
+  const Euler e{std::atan2(up_b.y, up_b.z), std::atan2(-up_b.x, std::sqrt(up_b.y * up_b.y + up_b.z * up_b.z)), 0};
+  return Quat::from_euler(e);
+}
+
+}  // namespace
+
+EskfTracker::EskfTracker(const EskfTrackerSettings& settings)
+    : settings_(settings), filter_(settings.filter), detector_(settings.detector) {
+  reset();
+}
+
+void EskfTracker::reset() {
+  filter_.reset(Quat::identity(), Vec3{});
+  detector_.reset();
+  diag_ = EskfTrackerDiagnostics{};
+  faults_ = EskfTrackerFaults{};
+  init_accel_sum_ = init_gyro_sum_ = Vec3{};
+  init_count_ = 0;
+  init_still_s_ = 0;
+  have_time_ = false;
+  last_t_s_ = 0;
+  samples_ = 0;
+  in_swing_ = false;
+  steps_ = 0;
+  level_ref_valid_ = false;
+  level_ref_z_m_ = 0;
+  level_active_ = false;
+  step_start_w_ = Vec3{};
+  step_start_t_s_ = 0;
+  step_first_sample_ = 0;
+  vz_max_ = vz_min_ = 0;
+  last_pose_ = Pose{};
+}
+
+void EskfTracker::initialise() {
+  const Vec3 a = init_accel_sum_ / real(init_count_);
+  const Vec3 w = init_gyro_sum_ / real(init_count_);
+  filter_.reset(attitude_from_gravity(a), w);
+  diag_.initialised = true;
+  level_ref_valid_ = true;
+  level_ref_z_m_ = 0;
+  level_active_ = true;  // the start-up stance is the height reference
+}
+
+void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stance_sample) {
+  const EskfTrackerSettings& st = settings_;
+  // Per-sample variances scaled by reference_dt / dt: the same information per second of stance.
+  const real scale = st.reference_dt_s / (dt_s > real(1e-6) ? dt_s : real(1e-6));
+  const real vv = st.zupt_velocity_std_mps * st.zupt_velocity_std_mps * scale;
+  if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
+    ++diag_.zupts;
+  } else {
+    ++faults_.rejected_updates;
+  }
+  if (st.use_zaru) {
+    const real vw = st.zaru_rate_std_rad_s * st.zaru_rate_std_rad_s * scale;
+    if (!filter_.update_block(kEskfBg, s.gyro_b - filter_.gyro_bias_b(), {vw, vw, vw}))
+      ++faults_.rejected_updates;
+  }
+  if (st.use_level_aid) {
+    if (first_stance_sample) {
+      // Paper Eq. (13) in spirit: a step that changed height less than a stair is level.
+      level_active_ = level_ref_valid_ && std::fabs(filter_.p_w().z - level_ref_z_m_) < st.level_step_max_m;
+    }
+    if (level_active_) {
+      EskfVector h;
+      h.a[kEskfP + 2][0] = 1;
+      const real vz = st.level_height_std_m * st.level_height_std_m * scale;
+      if (filter_.update_scalar(h, level_ref_z_m_ - filter_.p_w().z, vz)) {
+        if (first_stance_sample) ++diag_.level_aids;
+      } else {
+        ++faults_.rejected_updates;
+      }
+    }
+  }
+}
+
+EskfTrackerOutput EskfTracker::push(const ImuSample& s) {
+  EskfTrackerOutput out;
+  const uint64_t index = samples_++;
+  out.pose = last_pose_;
+  out.pose.t_s = s.t_s;
+  out.pose.step = steps_;
+
+  // Time: each sample's own dt, checked.
+  real dt = 0;
+  if (have_time_) {
+    const double d = s.t_s - last_t_s_;
+    if (!(d == d) || d < 0) {
+      ++faults_.backward_timestamps;
+      return out;
+    }
+    if (d == 0) {
+      ++faults_.repeated_timestamps;
+      return out;
+    }
+    dt = real(d);
+    if (dt > settings_.max_dt_s) {
+      ++faults_.gaps;
+      dt = settings_.max_dt_s;
+    }
+  }
+  if (!finite_sample(s)) {
+    ++faults_.nonfinite_samples;
+    return out;
+  }
+  const bool first = !have_time_;
+  have_time_ = true;
+  last_t_s_ = s.t_s;
+  if (first) dt = settings_.reference_dt_s;  // the first sample only feeds the detector
+
+  const bool stance = detector_.update(s.accel_b, s.gyro_b, dt);
+  const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
+  diag_.detector = zd;
+
+  if (!diag_.initialised) {
+    // Start-up: average the first stillness; initialise once long enough, or when the walk starts.
+    if (stance) {
+      init_accel_sum_ += s.accel_b;
+      init_gyro_sum_ += s.gyro_b;
+      ++init_count_;
+      init_still_s_ += dt;
+      if (init_still_s_ >= settings_.init_duration_s) initialise();
+    } else if (init_still_s_ >= settings_.init_min_duration_s) {
+      initialise();
+    } else {
+      init_accel_sum_ = init_gyro_sum_ = Vec3{};
+      init_count_ = 0;
+      init_still_s_ = 0;
+    }
+    if (!diag_.initialised) {
+      out.pose.stance = stance;
+      last_pose_ = out.pose;
+      return out;
+    }
+  }
+
+  filter_.predict(s.accel_b, s.gyro_b, dt);
+  out.dt_s = dt;
+  out.filter_running = true;
+
+  if (!stance) {
+    if (!in_swing_) {
+      in_swing_ = true;
+      step_start_w_ = filter_.p_w();
+      step_start_t_s_ = s.t_s;
+      step_first_sample_ = index;
+      vz_max_ = vz_min_ = 0;
+      level_ref_z_m_ = filter_.p_w().z;  // the stance just left is the next step's reference
+    }
+    const real vz = filter_.v_w().z;
+    vz_max_ = vz > vz_max_ ? vz : vz_max_;
+    vz_min_ = vz < vz_min_ ? vz : vz_min_;
+  } else {
+    bool first_stance_sample = false;
+    if (in_swing_) {
+      in_swing_ = false;
+      const Vec3 moved = filter_.p_w() - step_start_w_;
+      const bool too_short = std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
+      if (zd.short_swing || too_short) {
+        ++diag_.short_swings;
+      } else {
+        first_stance_sample = true;
+        StepEvent& e = out.step;
+        e.index = ++steps_;
+        e.t_start_s = step_start_t_s_;
+        e.t_end_s = s.t_s;
+        e.first_sample = step_first_sample_;
+        e.samples = uint32_t(index - step_first_sample_);
+        e.p_start_w = step_start_w_;
+        e.velocity_error_w = filter_.v_w();
+        e.vz_max_mps = vz_max_;
+        e.vz_min_mps = vz_min_;
+        const real dz = filter_.p_w().z - level_ref_z_m_;
+        e.height_class = std::fabs(dz) < settings_.level_step_max_m ? 0 : (dz > 0 ? 1 : -1);
+      }
+    }
+    stance_updates(s, dt, first_stance_sample);
+    if (first_stance_sample) {
+      out.step_ended = true;
+      out.step.p_end_w = filter_.p_w();
+      out.step.heading_rad = filter_.q_b_to_w().to_euler().yaw;
+    }
+  }
+
+  out.pose.p_w = filter_.p_w();
+  out.pose.v_w = filter_.v_w();
+  out.pose.q_b_to_w = filter_.q_b_to_w();
+  out.pose.stance = stance;
+  out.pose.step = steps_;
+  last_pose_ = out.pose;
+  return out;
+}
+
+}  // namespace footnav::core

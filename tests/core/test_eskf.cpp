@@ -1,0 +1,169 @@
+// The error-state Kalman filter, its zero-velocity detectors and tracker: properties and
+// simulated walks (covariance health, ZUPT, rate independence).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "footnav/core/conventions.hpp"
+#include "footnav/core/eskf.hpp"
+#include "footnav/core/eskf_tracker.hpp"
+#include "footnav/core/small_matrix.hpp"
+#include "footnav/core/zero_velocity_detector.hpp"
+#include "footnav/sim/simulate.hpp"
+
+using namespace footnav::core;
+
+namespace {
+
+double max_asymmetry(const EskfMatrix& P) {
+  double worst = 0;
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = 0; j < kEskfStates; ++j) worst = std::max(worst, std::fabs(double(P(i, j) - P(j, i))));
+  return worst;
+}
+
+/// A synthetic gait: 0.6 s stance, 0.6 s swing with a smooth forward push and pitch rotation.
+ImuSample gait_sample(int i, double dt) {
+  ImuSample s;
+  s.t_s = i * dt;
+  const double cycle = 1.2, phase = std::fmod(s.t_s, cycle);
+  s.accel_b = {0, 0, kStandardGravity_mps2};
+  if (phase > 0.6) {
+    const double u = (phase - 0.6) / 0.6;  // 0..1 over the swing
+    s.accel_b.x = real(12 * std::sin(2 * kPi * u));
+    s.gyro_b.y = real(5 * std::sin(2 * kPi * u));
+  }
+  s.accel_b.z += real(0.02 * std::sin(i * 1.3));  // a little noise-like ripple
+  s.gyro_b.x = real(0.002 * std::cos(i * 0.7));
+  return s;
+}
+
+}  // namespace
+
+TEST(SmallMatrix, ProductTransposeAndInverse) {
+  Matrix<2, 3> a;
+  a(0, 0) = 1; a(0, 1) = 2; a(0, 2) = 3; a(1, 0) = 4; a(1, 1) = 5; a(1, 2) = 6;
+  const Matrix<2, 2> aat = a * a.transposed();
+  EXPECT_DOUBLE_EQ(aat(0, 0), 14);
+  EXPECT_DOUBLE_EQ(aat(0, 1), 32);
+  EXPECT_DOUBLE_EQ(aat(1, 1), 77);
+  Mat3 m = Mat3::identity() * real(2);
+  m.m[0][1] = real(0.5);
+  m.m[2][0] = real(-1);
+  Mat3 inv;
+  ASSERT_TRUE(invert3(m, &inv));
+  const Mat3 id = m * inv;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(id(i, j), i == j ? 1 : 0, 1e-12);
+  EXPECT_FALSE(invert3(Mat3{}, &inv));
+  EXPECT_TRUE(is_positive_definite(Matrix<3, 3>::identity()));
+  Matrix<2, 2> indefinite;
+  indefinite(0, 0) = 1; indefinite(1, 1) = -1;
+  EXPECT_FALSE(is_positive_definite(indefinite));
+}
+
+TEST(Eskf, BlockPropagationEqualsDenseProduct) {
+  // F P F^T the block-sparse way must equal the dense product with F built explicitly.
+  EskfTransition tr{Quat::from_euler({0.3, -0.2, 1.1}).to_matrix(), Vec3{1.5, -0.4, 9.9}, real(0.005)};
+  EskfMatrix P;
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = 0; j < kEskfStates; ++j) P(i, j) = real(0.01 * std::cos(i * 0.37 + j * 0.37)) + (i == j ? 1 : 0);
+  P.symmetrize();
+  EskfMatrix F = EskfMatrix::identity();
+  eskf_apply_transition(tr, &F);  // F * I = F
+  const EskfMatrix dense = F * P * F.transposed();
+  EskfMatrix fast = P;
+  eskf_propagate_covariance(tr, &fast);
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = 0; j < kEskfStates; ++j) EXPECT_NEAR(fast(i, j), dense(i, j), 1e-12);
+  EXPECT_NEAR(F(kEskfP, kEskfV), 0.005, 1e-15);
+  EXPECT_NEAR(F(kEskfV, kEskfBa), -0.005 * tr.r_b_to_w(0, 0), 1e-15);
+}
+
+TEST(Eskf, ZeroVelocityUpdateOnAStationaryFootDrivesVelocityToZero) {
+  Eskf f;
+  f.reset(Quat::identity(), Vec3{});
+  // Give the filter a velocity error: a push that is not there, then a still foot.
+  for (int i = 0; i < 50; ++i) f.predict({1.0, 0.5, kStandardGravity_mps2}, Vec3{}, real(0.01));
+  const real v0 = f.v_w().norm();
+  ASSERT_GT(v0, 0.4);
+  for (int i = 0; i < 100; ++i) {
+    f.predict({0, 0, kStandardGravity_mps2}, Vec3{}, real(0.01));
+    ASSERT_TRUE(f.update_block(kEskfV, -f.v_w(), {1e-4, 1e-4, 1e-4}));
+  }
+  EXPECT_LT(f.v_w().norm(), 0.005 * v0);  // from 0.5 m/s to a few mm/s in one second
+  EXPECT_LT(f.covariance()(kEskfV, kEskfV), 1e-4);
+  EXPECT_TRUE(is_positive_definite(f.covariance()));
+}
+
+TEST(Eskf, CovarianceStaysSymmetricAndPositiveDefiniteOverAnHourOfWalking) {
+  EskfTracker tracker;
+  const double dt = 0.01;  // 100 Hz: 360 000 samples
+  const int n = int(3600 / dt);
+  double worst_asym = 0;
+  int checks = 0, pd = 0;
+  for (int i = 0; i < n; ++i) {
+    (void)tracker.push(gait_sample(i, dt));
+    if (i % 997 == 0 && tracker.diagnostics().initialised) {
+      const EskfMatrix& P = tracker.filter().covariance();
+      worst_asym = std::max(worst_asym, max_asymmetry(P));
+      ++checks;
+      pd += is_positive_definite(P) ? 1 : 0;
+      ASSERT_TRUE(P.is_finite()) << "sample " << i;
+    }
+  }
+  EXPECT_GT(checks, 300);
+  EXPECT_EQ(pd, checks);
+  EXPECT_EQ(worst_asym, 0.0);  // symmetrised after every step
+  EXPECT_GT(tracker.steps(), 2900u);  // one per 1.2 s cycle
+  EXPECT_GT(tracker.diagnostics().zupts, 100000u);
+}
+
+TEST(ZeroVelocityDetector, StatisticsReadAboutOneOnNoiseAndGrowWithMotion) {
+  ZeroVelocityDetectorSettings s;
+  Vec3 a[20], w[20];
+  for (int k = 0; k < 20; ++k) {
+    const real sign = (k % 2) ? real(1) : real(-1);
+    a[k] = {sign * s.accel_noise_mps2, 0, kStandardGravity_mps2};
+    w[k] = {0, sign * s.gyro_noise_rad_s, 0};
+  }
+  for (auto stat : {ZeroVelocityStatistic::kShoe, ZeroVelocityStatistic::kAre, ZeroVelocityStatistic::kMv}) {
+    s.statistic = stat;
+    const real t = ZeroVelocityDetector::statistic(s, a, w, 20);
+    EXPECT_GT(t, 0.2) << to_string(stat);
+    EXPECT_LT(t, 1.0) << to_string(stat);  // one axis of three (or six) carries the noise
+  }
+  for (int k = 0; k < 20; ++k) w[k].y = 3;
+  s.statistic = ZeroVelocityStatistic::kShoe;
+  EXPECT_GT(ZeroVelocityDetector::statistic(s, a, w, 20), 1000);
+  s.statistic = ZeroVelocityStatistic::kPaper;
+  EXPECT_GT(ZeroVelocityDetector::statistic(s, a, w, 20), 1);  // 9 (rad/s)^2 > T_w
+}
+
+TEST(ZeroVelocityDetector, CountsEveryStepOfTheSimulatedWalkAtEveryRate) {
+  for (double rate : {100.0, 200.0, 400.0}) {
+    const auto sim = footnav::sim::simulate("straight", 7, rate);
+    ASSERT_TRUE(sim.ok()) << sim.error;
+    EskfTracker tracker;
+    for (const ImuSample& s : sim.simulation.samples) (void)tracker.push(s);
+    EXPECT_EQ(tracker.steps(), uint32_t(sim.simulation.strides.size())) << rate << " Hz";
+  }
+}
+
+TEST(EskfTracker, SameWalkAtOneHundredTwoHundredAndFourHundredHertzGivesTheSameTrack) {
+  Vec3 end[3];
+  int k = 0;
+  for (double rate : {100.0, 200.0, 400.0}) {
+    const auto sim = footnav::sim::simulate("rectangle", 3, rate);
+    ASSERT_TRUE(sim.ok()) << sim.error;
+    EskfTracker tracker;
+    Pose last;
+    for (const ImuSample& s : sim.simulation.samples) last = tracker.push(s).pose;
+    const Vec3 truth = sim.simulation.truth.back().p_w - sim.simulation.truth.front().p_w;
+    // Each rate on its own: the closed rectangle ends near where the truth ends.
+    EXPECT_LT((last.p_w - truth).norm(), 0.5) << rate << " Hz";
+    end[k++] = last.p_w;
+  }
+  EXPECT_LT((end[0] - end[1]).norm(), 0.3);
+  EXPECT_LT((end[1] - end[2]).norm(), 0.3);
+}

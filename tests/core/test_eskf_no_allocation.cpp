@@ -1,0 +1,42 @@
+// EskfTracker::push() must never touch the heap: every allocation is counted.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "footnav/core/conventions.hpp"
+#include "footnav/core/eskf_tracker.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace footnav::core;
+
+TEST(NoAllocation, EskfTrackerPushAllocatesNothing) {
+  EskfTracker tracker;
+  const long before = g_allocations.load();
+  double t = 0;
+  for (int i = 0; i < 20000; ++i, t += 0.005) {
+    ImuSample s;
+    s.t_s = (i % 501 == 0) ? t - 0.005 : t;  // some repeated timestamps
+    const bool swing = (i / 100) % 2 == 1;
+    s.accel_b = {swing ? 8.0 * std::sin(i * 0.1) : 0.0, 0.0, kStandardGravity_mps2};
+    s.gyro_b = {0.0, swing ? 4.0 : 0.0, 0.0};
+    if (i % 997 == 0) s.accel_b.x = NAN;
+    (void)tracker.push(s);
+  }
+  EXPECT_GT(tracker.steps(), 10u);
+  EXPECT_GT(tracker.faults().nonfinite_samples, 0u);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
