@@ -31,6 +31,10 @@ void PaperTracker::reset() {
   init_still_s_ = init_elapsed_s_ = 0;
   have_time_ = false;
   last_t_s_ = 0;
+  time_offset_s_ = 0;
+  last_dt_s_ = 0;
+  last_accel_b_ = last_gyro_b_ = Vec3{};
+  norm_still_s_ = 0;
   samples_ = 0;
   in_swing_ = false;
   steps_ = 0;
@@ -79,7 +83,11 @@ bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   const real n = init_count_ > 0 ? real(init_count_) : real(1);
   const bool averaged = init_count_ > 0 && !give_up;
   const Vec3 accel = averaged ? init_accel_sum_ / n : s.accel_b;
-  const Vec3 gyro_bias = averaged ? init_gyro_sum_ / n : Vec3{};
+  Vec3 gyro_bias = averaged ? init_gyro_sum_ / n : Vec3{};
+  // The same bound as the AHRS's own bias estimate: a "still" average polluted by spikes
+  // must not leave a bias that makes every later rest look like motion.
+  const real max_bias = settings_.ahrs.max_bias_rad_s;
+  for (int j = 0; j < 3; ++j) gyro_bias[j] = std::fmax(-max_bias, std::fmin(max_bias, gyro_bias[j]));
   Euler e = tilt_from_gravity(accel);
   e.yaw = 0;
   if (averaged && init_mag_count_ > 0) {
@@ -132,40 +140,80 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   TrackerOutput out;
   ImuSample s = in;
 
-  // Time: the sample's own clock, checked, never assumed.
+  // Time: the sample's own clock, checked, never assumed. A sample that is not integrated
+  // (dt = 0) still gets a pose, so every sample maps to one pose.
   real dt = 0;
-  if (have_time_) {
+  bool usable = true;  // false: the readings carry no information, the state is held
+  if (!std::isfinite(s.t_s)) {
+    ++faults_.nonfinite_samples;
+    usable = false;
+    s.t_s = last_t_s_;
+  } else if (have_time_) {
     const double d = s.t_s - last_t_s_;
-    if (!(d >= 0)) {
-      ++faults_.backward_timestamps;  // also NaN time
-      s.t_s = last_t_s_;
+    if (d < 0) {
+      // The clock went back (a reset or a glitch): restart from it rather than refusing
+      // every later sample; the output clock is shifted so that it never goes back.
+      ++faults_.backward_timestamps;
+      const double offset = time_offset_s_ + (last_t_s_ - s.t_s);
+      if (std::isfinite(offset)) time_offset_s_ = offset;
     } else if (d == 0) {
       ++faults_.repeated_timestamps;
-    } else if (d > settings_.max_dt_s) {
+    } else if (!(d <= settings_.max_dt_s)) {
+      // A gap: the samples in it are lost; integrate this one over a regular interval
+      // instead of the whole gap (the foot's motion in the gap is unknown either way).
       ++faults_.gaps;
-      dt = settings_.max_dt_s;
+      dt = last_dt_s_ > 0 ? last_dt_s_ : settings_.max_dt_s;
     } else {
       dt = real(d);
+      if (dt > 0) last_dt_s_ = dt;
     }
-  } else if (!std::isfinite(s.t_s)) {
-    s.t_s = 0;
   }
-  // Bad readings are bridged with the last good ones, so every sample maps to one pose.
-  if (!s.accel_b.is_finite() || !s.gyro_b.is_finite()) {
+  // Readings: NaN/Inf or beyond any sensor's range is a fault, not a measurement. The last
+  // usable readings stand in with dt = 0, so no estimator moves on them.
+  auto beyond = [](const Vec3& v, real limit) {
+    return std::fabs(v.x) > limit || std::fabs(v.y) > limit || std::fabs(v.z) > limit;
+  };
+  if (usable && (!s.accel_b.is_finite() || !s.gyro_b.is_finite())) {
     ++faults_.nonfinite_samples;
-    s.accel_b = Vec3{0, 0, 0};
-    s.gyro_b = Vec3{0, 0, 0};
-    dt = 0;  // no information: hold the state for this sample
+    usable = false;
+  } else if (usable && (beyond(s.accel_b, settings_.accel_limit_mps2) ||
+                        beyond(s.gyro_b, settings_.gyro_limit_rad_s))) {
+    ++faults_.out_of_range_samples;
+    usable = false;
+  }
+  if (usable) {
+    const real fa = settings_.accel_full_scale_mps2, fg = settings_.gyro_full_scale_rad_s;
+    if ((fa > 0 && beyond(s.accel_b, real(0.999) * fa)) || (fg > 0 && beyond(s.gyro_b, real(0.999) * fg)))
+      ++faults_.saturated_samples;
+    last_accel_b_ = s.accel_b;
+    last_gyro_b_ = s.gyro_b;
+  } else {
+    s.accel_b = last_accel_b_;
+    s.gyro_b = last_gyro_b_;
+    dt = 0;
   }
   if (s.has_mag && !s.mag_b.is_finite()) {
     ++faults_.nonfinite_mag;
+    s.has_mag = false;
+  } else if (s.has_mag && beyond(s.mag_b, settings_.mag_limit_uT)) {
+    ++faults_.out_of_range_mag;
     s.has_mag = false;
   }
   have_time_ = true;
   last_t_s_ = s.t_s;
   out.dt_s = dt;
   const uint64_t index = samples_++;
+  {
+    const double t_out = s.t_s + time_offset_s_;
+    s.t_s = std::isfinite(t_out) && t_out >= last_pose_.t_s ? t_out : last_pose_.t_s;
+  }
 
+  if (!diag_.initialised && !usable) {
+    out.pose = last_pose_;
+    out.pose.t_s = s.t_s;
+    last_pose_ = out.pose;
+    return out;
+  }
   if (!diag_.initialised) {
     if (!initialise_from_stillness(s, dt)) {
       out.pose.t_s = s.t_s;
@@ -177,6 +225,22 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
     out.pose.q_b_to_w = navigation_attitude();
     last_pose_ = out.pose;
     return out;
+  }
+
+  // Recovery: at rest by the acceleration norm yet "moving" by the world-frame test means
+  // the attitude is wrong (gravity not where it points), and the accelerometer is fused only
+  // in stance, so it would stay wrong. Re-level from gravity, keep the heading, end the swing.
+  if (dt > 0) {
+    const bool at_rest = init_detector_.update(Vec3{0, 0, s.accel_b.norm()}, s.gyro_b, dt);
+    norm_still_s_ = at_rest ? norm_still_s_ + dt : 0;
+    if (norm_still_s_ >= settings_.relevel_after_s && !gait_.stance()) {
+      const Euler tilt = tilt_from_gravity(s.accel_b);
+      const Euler now = ahrs_.attitude().to_euler();
+      ahrs_.set_attitude(Quat::from_euler(Euler{tilt.roll, tilt.pitch, now.yaw}));
+      gait_.reset();
+      norm_still_s_ = 0;
+      ++faults_.attitude_resets;
+    }
   }
 
   // Attitude: time-shared fusion, the accelerometer only while the foot was still.

@@ -4,6 +4,7 @@ add_library(footnav_io STATIC
   footnav_csv.cpp
   gaitmap_csv.cpp
   generic_csv.cpp
+  mat_precheck.cpp
   microstrain_csv.cpp
   named_table.cpp
   openshoe_txt.cpp
@@ -18,6 +19,6 @@ add_library(footnav_io STATIC
 )
 add_library(footnav::io ALIAS footnav_io)
 set_target_properties(footnav_io PROPERTIES EXPORT_NAME io OUTPUT_NAME footnav_io)
-target_link_libraries(footnav_io PUBLIC footnav::core PRIVATE PkgConfig::MATIO)
+target_link_libraries(footnav_io PUBLIC footnav::core PRIVATE PkgConfig::MATIO z)
 target_compile_options(footnav_io PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS footnav_io EXPORT footnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

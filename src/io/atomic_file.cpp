@@ -34,6 +34,14 @@ Result<AtomicFileWriter> AtomicFileWriter::open(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     return IoError{path, 0, 0, "cannot write: the output path is a folder, expected a file name"};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    // A device or pipe (/dev/stdout, /dev/null, /dev/full): written in place. Renaming a
+    // temporary over it would replace the device with a plain file (and, run as root,
+    // break /dev for every other program); all-or-nothing has no meaning there anyway.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) return IoError{path, 0, 0, "cannot write: " + errno_text(errno)};
+    return AtomicFileWriter(path, std::string(), fd);
+  }
   const std::string folder = folder_of(path);
   if (::stat(folder.c_str(), &st) != 0)
     return IoError{path, 0, 0, "cannot write: folder '" + folder + "' does not exist"};
@@ -194,13 +202,15 @@ void AtomicFileWriter::write_uint(uint64_t v) {
 Status AtomicFileWriter::commit() {
   if (fd_ < 0 && !error_) fail("commit on a writer that was already committed or moved from");
   flush_buffer();
-  if (!error_ && ::fsync(fd_) != 0) fail("fsync failed: " + errno_text(errno));
+  const bool in_place = temp_path_.empty();
+  // fsync of a device or pipe may be unsupported (EINVAL): only a file's sync is checked.
+  if (!error_ && !in_place && ::fsync(fd_) != 0) fail("fsync failed: " + errno_text(errno));
   if (fd_ >= 0) {
     // close can report a deferred write error (NFS, quota): check it.
     if (::close(fd_) != 0 && !error_) fail("close failed: " + errno_text(errno));
     fd_ = -1;
   }
-  if (!error_ && ::rename(temp_path_.c_str(), path_.c_str()) != 0)
+  if (!error_ && !in_place && ::rename(temp_path_.c_str(), path_.c_str()) != 0)
     fail("cannot rename the temporary file onto the output: " + errno_text(errno));
   if (error_) {
     discard();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 
+#include "mat_precheck.hpp"
 #include "readers.hpp"
 #include "table_reader.hpp"
 #include "text_scan.hpp"
@@ -41,6 +42,7 @@ Result<Recording> read_pyshoe_mat(const std::string& path) {
   if (head.empty()) return IoError{path, 0, 0, "empty file, expected a MATLAB v5 .mat file"};
   if (head.substr(0, 6) != "MATLAB")
     return IoError{path, 0, 0, "not a MATLAB .mat file (no 'MATLAB' header text)"};
+  if (auto e = check_mat_structure(path, file.value().view())) return *e;
   std::unique_ptr<mat_t, MatCloser> mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
   if (!mat) return IoError{path, 0, 0, "libmatio cannot open it as a MATLAB v5/v7.3 file"};
 

@@ -47,7 +47,7 @@ void RecordingBuilder::drop_line(size_t line, const std::string& why) {
 Result<Recording> RecordingBuilder::finish() {
   auto& s = rec_.samples;
   if (s.empty())
-    return IoError{path_, 0, 0, "no data rows (header only?), expected at least one sample"};
+    return IoError{path_, last_line_, 0, "no data rows (header only?), expected at least one sample"};
   // The nominal rate from the median step when the file does not state one: robust to the
   // repeats and gaps that real logs have.
   if (!(rec_.nominal_rate_hz > 0) && s.size() > 1) {
@@ -199,9 +199,9 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
     if (is_blank(text)) continue;
     if (spec.hash_comments && trim(text).front() == '#') continue;
     if (spec.delimiter == 0)
-      split_ws(text, f);
+      split_ws(text, f, size_t(needed) + 1);
     else
-      split(text, spec.delimiter, f);
+      split(text, spec.delimiter, f, size_t(needed) + 1);  // a huge line: no field list of it
     if (!spec.row_tag.empty() && (f.empty() || trim(f[0]) != spec.row_tag)) continue;
 
     // A bad row is an error, unless it is the last line and has no line end: a recording
@@ -292,6 +292,7 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
       return *e;
     ++row;
   }
+  b.set_last_line(line.number);
   return b.finish();
 }
 

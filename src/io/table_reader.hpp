@@ -36,6 +36,8 @@ class RecordingBuilder {
   size_t size() const { return rec_.samples.size(); }
   const std::string& path() const { return path_; }
 
+  /// The last line of the file, for the "header only" message.
+  void set_last_line(size_t line) { last_line_ = line; }
   /// The recording; an error when there is no sample at all.
   Result<Recording> finish();
 
@@ -43,6 +45,7 @@ class RecordingBuilder {
   std::string path_;
   Recording rec_;
   double accel_range_ = 0, gyro_range_ = 0;
+  size_t last_line_ = 0;
 };
 
 /// One column taken into a sample: value = field * scale (+ NaN when its valid flag is 0).

@@ -84,11 +84,17 @@ inline std::string_view trim(std::string_view s) {
 
 inline bool is_blank(std::string_view s) { return trim(s).empty(); }
 
-/// Splits on one delimiter character; fields keep their spaces (parse_double trims).
-inline void split(std::string_view line, char delim, std::vector<std::string_view>& out) {
+/// Splits on one delimiter character; fields keep their spaces (parse_double trims). At most
+/// max_fields fields: the last one then holds the rest of the line.
+inline void split(std::string_view line, char delim, std::vector<std::string_view>& out,
+                  size_t max_fields = size_t(-1)) {
   out.clear();
   size_t start = 0;
   while (true) {
+    if (out.size() + 1 >= max_fields) {
+      out.push_back(line.substr(start));
+      return;
+    }
     const void* p = std::memchr(line.data() + start, delim, line.size() - start);
     if (p == nullptr) {
       out.push_back(line.substr(start));
@@ -100,12 +106,13 @@ inline void split(std::string_view line, char delim, std::vector<std::string_vie
   }
 }
 
-/// Splits on runs of spaces and tabs (fixed-width text tables).
-inline void split_ws(std::string_view line, std::vector<std::string_view>& out) {
+/// Splits on runs of spaces and tabs (fixed-width text tables); at most max_fields fields.
+inline void split_ws(std::string_view line, std::vector<std::string_view>& out,
+                     size_t max_fields = size_t(-1)) {
   out.clear();
   size_t i = 0;
   const size_t n = line.size();
-  while (i < n) {
+  while (i < n && out.size() < max_fields) {
     while (i < n && is_space(line[i])) ++i;
     if (i >= n) break;
     const size_t start = i;

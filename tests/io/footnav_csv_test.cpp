@@ -88,7 +88,7 @@ TEST_F(FootnavCsv, BadInputGivesOneErrorWithPlace) {
   const std::string h = std::string(kHeader) + "\n";
   const std::vector<Case> cases = {
       {"empty", "", 0, "empty"},
-      {"header_only", h, 0, "header only"},
+      {"header_only", h, 1, "header only"},
       {"missing_header_column", "t_s,accel_x_mps2\n0,1\n", 1, "accel_y_mps2"},
       {"missing_field", h + "0,1,2,3,4,5,6\n0.1,1,2,3,4,5\n", 3, "missing"},
       {"non_numeric", h + "0,1,2,3,4,5,6\n0.1,1,2,abc,4,5,6\n", 3, "non-numeric"},

@@ -34,15 +34,30 @@ struct PaperTrackerSettings {
   real init_duration_s = real(1.0);
   real init_min_duration_s = real(0.2);  ///< s: initialise with less if the walk starts sooner
   real max_dt_s = real(0.1);           ///< s: a longer interval is a gap (counted, then bridged)
+  // Input checks (docs/errors.md). A reading beyond the limit is not a measurement: skipped.
+  real accel_limit_mps2 = real(1000);  ///< m/s^2 (~100 g), beyond any foot-mounted MEMS range
+  real gyro_limit_rad_s = real(70);    ///< rad/s (~4000 deg/s), twice the common +-2000 deg/s range
+  real mag_limit_uT = real(5000);      ///< uT, ~100 x the Earth's field (AK8963 range 4912 uT)
+  /// Full-scale ranges for flagging saturation (kept and used: a clipped sample still moves
+  /// the foot the right way and the step's zero-velocity correction absorbs the rest); 0 = unknown.
+  real accel_full_scale_mps2 = 0;
+  real gyro_full_scale_rad_s = 0;
+  /// s: the norm of the acceleration says "at rest" this long while the gait detector says
+  /// "moving": the attitude is lost (after garbage), re-level it from gravity and end the swing.
+  real relevel_after_s = real(1.0);
 };
 
 /// Samples the tracker could not use as they came, by cause.
 struct TrackerFaults {
-  uint32_t nonfinite_samples = 0;     ///< NaN/Inf in accel or gyro: skipped, pose held
+  uint32_t nonfinite_samples = 0;     ///< NaN/Inf in accel, gyro or time: skipped, pose held
   uint32_t nonfinite_mag = 0;         ///< NaN/Inf in the magnetometer: that sample uses the gyro only
   uint32_t repeated_timestamps = 0;   ///< dt == 0: attitude and velocity not advanced
-  uint32_t backward_timestamps = 0;   ///< dt < 0: skipped
-  uint32_t gaps = 0;                  ///< dt > max_dt_s: integrated with max_dt_s
+  uint32_t backward_timestamps = 0;   ///< dt < 0: not integrated; the clock restarts from it
+  uint32_t gaps = 0;                  ///< dt > max_dt_s: integrated with the last good dt
+  uint32_t out_of_range_samples = 0;  ///< accel or gyro beyond its limit: skipped, pose held
+  uint32_t out_of_range_mag = 0;      ///< magnetometer beyond mag_limit_uT: gyro only
+  uint32_t saturated_samples = 0;     ///< at the full-scale range: used as they are
+  uint32_t attitude_resets = 0;       ///< re-levelled from gravity after the attitude was lost
 };
 
 struct TrackerOutput {
@@ -100,7 +115,11 @@ class PaperTracker {
   real init_elapsed_s_ = 0;
 
   bool have_time_ = false;
-  double last_t_s_ = 0;
+  double last_t_s_ = 0;     ///< s: input clock of the last sample
+  double time_offset_s_ = 0;  ///< s: added to the input clock so output time never goes back
+  real last_dt_s_ = 0;      ///< s: the last regular interval, used to bridge a gap
+  Vec3 last_accel_b_, last_gyro_b_;  ///< the last usable readings, held over bad samples
+  real norm_still_s_ = 0;   ///< s: at rest by the acceleration norm (attitude-free)
   uint64_t samples_ = 0;
   bool in_swing_ = false;
   uint32_t steps_ = 0;

@@ -19,7 +19,7 @@ namespace footnav::io {
 class AtomicFileWriter {
  public:
   /// Creates the temporary next to path. Fails when path is a folder or its folder is not
-  /// writable.
+  /// writable. An existing device or pipe (/dev/null, /dev/full) is written in place instead.
   static Result<AtomicFileWriter> open(const std::string& path);
 
   AtomicFileWriter(AtomicFileWriter&& other) noexcept;
