@@ -1,2 +1,35 @@
 #!/usr/bin/env bash
-# placeholder
+# make demo: simulate the paper's experiment 5 (up two floors, a long corridor, down the other
+# stairs and back, 157 steps), calibrate the magnetometer as the paper does before walking,
+# track the walk, and compare with the simulator's truth.
+# Usage: scripts/demo.sh FOOTNAV_BINARY OUTPUT_DIR
+set -euo pipefail
+bin=${1:?footnav binary}
+out=${2:?output folder}
+mkdir -p "$out"
+seed=1
+
+echo "== 1. Simulate the magnetometer calibration motion and paper experiment 5 (seed $seed)"
+"$bin" simulate --scenario mag-calibration --seed "$seed" -o "$out/mag-calibration.csv" -q
+"$bin" simulate --scenario paper-5 --seed "$seed" -o "$out/paper-5.csv" --truth "$out/paper-5-truth.csv" -q
+
+echo "== 2. Calibrate the magnetometer"
+"$bin" calibrate-mag "$out/mag-calibration.csv" -o "$out/mag-cal.json"
+
+echo "== 3. Track the walk"
+"$bin" track "$out/paper-5.csv" --method paper --mag-cal "$out/mag-cal.json" -o "$out/paper-5-trajectory.csv" \
+  --steps "$out/paper-5-steps.csv" --summary "$out/paper-5-summary.json" --plot "$out/paper-5.svg"
+
+echo "== 4. Compare with the truth"
+"$bin" eval "$out/paper-5-trajectory.csv" --truth "$out/paper-5-truth.csv"
+
+echo
+echo "Files in $out:"
+echo "  paper-5.csv               the simulated recording (footnav CSV, SI units)"
+echo "  paper-5-truth.csv         the simulator's truth"
+echo "  mag-cal.json              magnetometer calibration"
+echo "  paper-5-trajectory.csv    one pose per sample"
+echo "  paper-5-steps.csv         one row per step"
+echo "  paper-5-summary.json      the summary"
+echo "  paper-5.svg               top view and height profile"
+echo "Next: footnav reproduce --seeds 5   (the paper's Tables 1 and 2, ours beside them)"

@@ -29,6 +29,8 @@ void PaperTracker::reset() {
   init_accel_sum_ = init_gyro_sum_ = init_mag_sum_ = Vec3{};
   init_count_ = init_mag_count_ = 0;
   init_still_s_ = init_elapsed_s_ = 0;
+  mag_ref_norm_uT_ = mag_ref_dip_rad_ = 0;
+  mag_ref_valid_ = false;
   have_time_ = false;
   last_t_s_ = 0;
   time_offset_s_ = 0;
@@ -93,6 +95,9 @@ bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   if (averaged && init_mag_count_ > 0) {
     const Vec3 mag = init_mag_sum_ / real(init_mag_count_);
     e.yaw = compass_heading(mag, e.roll, e.pitch);
+    mag_ref_norm_uT_ = mag.norm();
+    mag_ref_dip_rad_ = magnetic_dip(mag, e.roll, e.pitch);
+    mag_ref_valid_ = mag_ref_norm_uT_ > 0;
   } else if (mag_ok) {
     e.yaw = compass_heading(settings_.mag_calibration.apply(s.mag_b), e.roll, e.pitch);
   }
@@ -103,6 +108,18 @@ bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   diag_.initialised = true;
   diag_.gyro_heading_rad = diag_.fused_heading_rad = e.yaw;
   return true;
+}
+
+bool PaperTracker::compass_disturbed(const Vec3& mag_cal, const Euler& attitude) {
+  if (!mag_ref_valid_) return false;
+  bool disturbed = false;
+  if (settings_.mag_norm_tolerance > 0)
+    disturbed |= std::fabs(mag_cal.norm() - mag_ref_norm_uT_) > settings_.mag_norm_tolerance * mag_ref_norm_uT_;
+  if (settings_.mag_dip_tolerance_rad > 0)
+    disturbed |= std::fabs(magnetic_dip(mag_cal, attitude.roll, attitude.pitch) - mag_ref_dip_rad_) >
+                 settings_.mag_dip_tolerance_rad;
+  if (disturbed) ++diag_.compass_disturbed;
+  return disturbed;
 }
 
 StepEvent PaperTracker::finish_step(double t_s, StepCorrection* correction) {
@@ -248,9 +265,9 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   const Euler e = ahrs_.attitude().to_euler();
   diag_.gyro_heading_rad = e.yaw;
   if (settings_.use_magnetometer) {
-    if (s.has_mag) {
-      const Vec3 m = settings_.mag_calibration.apply(s.mag_b);  // Eq. (1, 2)
-      diag_.compass_heading_rad = compass_heading(m, e.roll, e.pitch);  // Eq. (3, 4)
+    const Vec3 m = settings_.mag_calibration.apply(s.mag_b);  // Eq. (1, 2)
+    if (s.has_mag) diag_.compass_heading_rad = compass_heading(m, e.roll, e.pitch);  // Eq. (3, 4)
+    if (s.has_mag && !compass_disturbed(m, e)) {
       diag_.fused_heading_rad = heading_.update(e.yaw, diag_.compass_heading_rad, dt);  // Eq. (7, 8)
     } else {
       diag_.fused_heading_rad = heading_.update_gyro_only(e.yaw);

@@ -45,6 +45,10 @@ struct PaperTrackerSettings {
   /// s: the norm of the acceleration says "at rest" this long while the gait detector says
   /// "moving": the attitude is lost (after garbage), re-level it from gravity and end the swing.
   real relevel_after_s = real(1.0);
+  /// Magnetic disturbance gate (beyond the paper): a compass sample whose field strength or
+  /// dip departs from those seen at start-up by more than these is not fused. 0 disables.
+  real mag_norm_tolerance = real(0.05);  ///< fraction of the start-up field strength
+  real mag_dip_tolerance_rad = real(3.0 * 3.14159265358979323846 / 180);  ///< rad
 };
 
 /// Samples the tracker could not use as they came, by cause.
@@ -75,6 +79,7 @@ struct PaperTrackerDiagnostics {
   real compass_heading_rad = 0;  ///< c of Eq. (7), when a magnetometer is used
   real fused_heading_rad = 0;    ///< h of Eq. (7)
   uint32_t timed_fusions = 0;
+  uint32_t compass_disturbed = 0;  ///< compass samples refused by the disturbance gate
   GaitDiagnostics gait;
   HeadingFusionDiagnostics heading;
 };
@@ -96,6 +101,7 @@ class PaperTracker {
  private:
   bool initialise_from_stillness(const ImuSample& s, real dt_s);
   Quat navigation_attitude() const;
+  bool compass_disturbed(const Vec3& mag_cal, const Euler& attitude);
   StepEvent finish_step(double t_s, StepCorrection* correction);
 
   PaperTrackerSettings settings_;
@@ -113,6 +119,9 @@ class PaperTracker {
   uint32_t init_count_ = 0, init_mag_count_ = 0;
   real init_still_s_ = 0;
   real init_elapsed_s_ = 0;
+  real mag_ref_norm_uT_ = 0;   ///< field strength at start-up (calibrated)
+  real mag_ref_dip_rad_ = 0;   ///< dip at start-up
+  bool mag_ref_valid_ = false;
 
   bool have_time_ = false;
   double last_t_s_ = 0;     ///< s: input clock of the last sample
