@@ -65,6 +65,10 @@ int run_report(const ReportArgs& a) {
   options.progress = [&bar](uint64_t done, uint64_t) { bar->update(done); };
   const pipeline::TrackResult result = pipeline::track(rec.value().samples, options);
   bar->finish();
+  if (!result.error.empty()) {
+    print_error(result.error);
+    return 1;
+  }
 
   report::ReportData data;
   data.title = a.title.empty() ? std::filesystem::path(a.input).filename().string() : a.title;

@@ -58,6 +58,11 @@ ManifestReport run_manifest_report(const eval::Manifest& manifest, const std::st
     options.method = method;
     options.record_diagnostics = true;
     const pipeline::TrackResult tracked = pipeline::track(samples, options);
+    if (!tracked.error.empty()) {
+      res.error = tracked.error;
+      if (on_done) on_done();
+      return res;
+    }
     eval::Result<eval::MetricList> metrics = eval::evaluate_truths(entry, tracked.poses, tracked.steps);
     if (!metrics) {
       res.error = metrics.error;
@@ -121,7 +126,7 @@ std::string eval_page_html(const ManifestReport& report, const std::string& titl
                     xml_escape(title) + "</title><style>"
                     "body{font-family:sans-serif;margin:0 auto;max-width:1400px;padding:12px 20px;background:#fafafa;color:#222}"
                     "table{border-collapse:collapse;font-size:12px}td,th{padding:2px 6px;border-bottom:1px solid #eee;text-align:right}"
-                    "th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}"
+                    "th{background:#f0f0f0}td:first-child,th:first-child{text-align:left;white-space:nowrap}"
                     ".thumbs{display:flex;flex-wrap:wrap;gap:12px}.thumb{font-size:12px;text-align:center}"
                     ".err{color:#a40}</style></head><body>\n";
   out += "<h1 style=\"font-size:20px\">" + xml_escape(title) + "</h1>";
