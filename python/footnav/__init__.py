@@ -1,0 +1,37 @@
+"""footnav: a shoe-mounted IMU's signals to a 3D walking trajectory, with the C++ core's speed.
+
+Units are SI throughout: s, m, m/s, m/s^2, rad, rad/s, and uT for the magnetic field. The world
+frame is ENU (z up, origin at the first sample); quaternions are Hamilton, w first, and map the
+body frame to the world (q_b_to_w); the accelerometer reads specific force (+g up at rest).
+
+    rec = footnav.read("walk.csv")
+    res = footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, method="paper")
+    res.position          # (N, 3) m, ENU
+    res.steps["p_end_w"]  # (K, 3) m, where each step ended
+"""
+
+from ._core import (
+    FORMATS,
+    METHODS,
+    STEP_DTYPE,
+    Recording,
+    Tracker,
+    TrackResult,
+    default_settings,
+    evaluate,
+    read,
+    track,
+)
+
+__all__ = [
+    "FORMATS",
+    "METHODS",
+    "STEP_DTYPE",
+    "Recording",
+    "Tracker",
+    "TrackResult",
+    "default_settings",
+    "evaluate",
+    "read",
+    "track",
+]

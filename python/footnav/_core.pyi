@@ -1,0 +1,130 @@
+# Type stubs of the compiled module (python/src/module.cpp). Units: SI; frames: ENU world,
+# body frame of the sensor; quaternions q_b_to_w, Hamilton, w x y z.
+from typing import Any, Callable, Optional, Union
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = npt.ArrayLike
+FloatArray = npt.NDArray[np.float64]
+
+STEP_DTYPE: np.dtype[np.void]
+"""One step: index, t_start_s, t_end_s (s), first_sample, samples, p_start_w, p_end_w (m, ENU,
+3 each), velocity_error_w (m/s, 3), vz_max_mps, vz_min_mps (m/s), height_class (+1 up, -1 down,
+0 level), heading_rad (rad)."""
+
+METHODS: list[str]
+"""Accepted method names: paper, eskf, eskf-smooth, eskf-shoe, eskf-are, eskf-mag, eskf-mv, eskf-paperzv."""
+
+FORMATS: list[str]
+"""Recording formats footnav.read knows (besides "auto")."""
+
+class TrackResult:
+    """A tracked recording, one row per input sample."""
+
+    method: str
+    t: FloatArray
+    """(N,) s."""
+    position: FloatArray
+    """(N, 3) m, ENU, origin at the first sample (p_w)."""
+    velocity: FloatArray
+    """(N, 3) m/s, ENU (v_w)."""
+    quaternion: FloatArray
+    """(N, 4) q_b_to_w, Hamilton, w x y z."""
+    stance: npt.NDArray[np.bool_]
+    """(N,) True in a zero-velocity phase."""
+    step: npt.NDArray[np.uint32]
+    """(N,) steps ended at or before each sample."""
+    steps: npt.NDArray[np.void]
+    """(K,) records of STEP_DTYPE."""
+    summary: dict[str, Any]
+    """samples, duration_s, steps, distance_2d_m, final_position_m, return_error_2d_m,
+    return_error_3d_m, faults {...}, c1_segments, c2_segments."""
+    def __len__(self) -> int: ...
+
+class Recording:
+    """A recording in SI units and the sensor's body frame."""
+
+    path: str
+    format: str
+    nominal_rate_hz: float
+    """Hz."""
+    t: FloatArray
+    """(N,) s, the file's own clock."""
+    accel: FloatArray
+    """(N, 3) m/s^2, specific force, body frame (+g up at rest)."""
+    gyro: FloatArray
+    """(N, 3) rad/s, body frame."""
+    mag: Optional[FloatArray]
+    """(N, 3) uT, body frame, NaN where a reading is missing; None without a magnetometer."""
+    stats: dict[str, Any]
+    """repeated_timestamps, gaps, max_dt_s, nan_fields, saturated_samples, dropped_lines, warnings."""
+    def __len__(self) -> int: ...
+
+def track(
+    t: ArrayLike,
+    accel: ArrayLike,
+    gyro: ArrayLike,
+    mag: Optional[ArrayLike] = None,
+    method: str = "paper",
+    *,
+    check_finite: bool = True,
+    **settings: Any,
+) -> TrackResult:
+    """Tracks a whole recording: t (N,) s, accel (N, 3) m/s^2, gyro (N, 3) rad/s, mag (N, 3) uT
+    or None, all in the body frame. settings: C++ settings field names, nested ones joined by
+    "_" (see default_settings). Raises ValueError on wrong shapes, NaN (when check_finite) and
+    unknown settings."""
+
+def read(
+    path: str,
+    format: str = "auto",
+    sensor: Optional[str] = None,
+    *,
+    columns: str = "",
+    accel_unit: str = "m/s2",
+    gyro_unit: str = "rad/s",
+    mag_unit: str = "uT",
+    rate_hz: float = 0.0,
+    time_scale: float = 1.0,
+) -> Recording:
+    """Reads a recording as `footnav track` does. Raises ValueError "file:line:column: ..."."""
+
+def evaluate(manifest_path: str, method: str = "paper", *, jobs: int = 0) -> dict[str, Any]:
+    """The document of `footnav eval --manifest PATH --json`."""
+
+def default_settings(method: str = "paper") -> dict[str, Union[float, bool, str, None]]:
+    """Every setting keyword of `method` with its default."""
+
+class Tracker:
+    """Streaming tracker: push samples as they arrive; steps are returned as they end."""
+
+    def __init__(
+        self,
+        method: str = "paper",
+        *,
+        check_finite: bool = True,
+        keep_history: bool = True,
+        on_step: Optional[Callable[[np.void], Any]] = None,
+        **settings: Any,
+    ) -> None: ...
+    def push(
+        self,
+        t: Union[float, ArrayLike],
+        accel: ArrayLike,
+        gyro: ArrayLike,
+        mag: Optional[ArrayLike] = None,
+    ) -> npt.NDArray[np.void]:
+        """One sample (t scalar, (3,) vectors) or a block ((N,), (N, 3)); returns the steps
+        (STEP_DTYPE) that ended within them."""
+    def result(self) -> TrackResult:
+        """Everything pushed so far, final poses (needs keep_history=True)."""
+    def pose(self) -> dict[str, Any]:
+        """The last pose: t_s, position, velocity, quaternion, stance, step, final."""
+    def reset(self) -> None: ...
+    @property
+    def method(self) -> str: ...
+    @property
+    def samples(self) -> int: ...
+    @property
+    def steps(self) -> int: ...

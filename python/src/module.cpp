@@ -1,0 +1,191 @@
+// The Python module footnav._core (docs/python.md): numpy in, numpy out. The batch calls run
+// the C++ pipeline on the whole arrays with the GIL released; nothing calls back into Python
+// per sample.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "arrays.hpp"
+#include "footnav/eval/manifest.hpp"
+#include "footnav/eval/results.hpp"
+#include "footnav/eval/run_manifest.hpp"
+#include "footnav/io/read_recording.hpp"
+#include "footnav/pipeline/track.hpp"
+#include "results.hpp"
+#include "settings.hpp"
+#include "stream.hpp"
+
+namespace py = pybind11;
+using namespace footnav;
+using namespace footnav::python;
+
+namespace {
+
+pipeline::TrackOptions options_of(const std::string& method, const py::kwargs& settings) {
+  pipeline::TrackOptions options;
+  options.method = method;
+  apply_settings(settings, &options);
+  return options;
+}
+
+pipeline::TrackResult run_track(const std::vector<core::ImuSample>& samples,
+                                const pipeline::TrackOptions& options) {
+  pipeline::TrackResult r;
+  {
+    py::gil_scoped_release release;
+    r = pipeline::track(samples, options);
+  }
+  if (!r.error.empty()) throw py::value_error(r.error);
+  return r;
+}
+
+PyTrackResult track(py::handle t, py::handle accel, py::handle gyro, py::handle mag,
+                    const std::string& method, bool check_finite, const py::kwargs& settings) {
+  const pipeline::TrackOptions options = options_of(method, settings);
+  const std::vector<core::ImuSample> samples = samples_from_arrays(t, accel, gyro, mag, check_finite);
+  const pipeline::TrackResult r = run_track(samples, options);
+  return make_result(method, r.poses, r.steps, r.summary);
+}
+
+/// For bench_overhead.py: seconds of pipeline::track alone on these samples (converted first,
+/// untimed), to set against the whole footnav.track call.
+double core_seconds(py::handle t, py::handle accel, py::handle gyro, py::handle mag,
+                    const std::string& method, const py::kwargs& settings) {
+  const pipeline::TrackOptions options = options_of(method, settings);
+  const std::vector<core::ImuSample> samples = samples_from_arrays(t, accel, gyro, mag, false);
+  const auto start = std::chrono::steady_clock::now();
+  const pipeline::TrackResult r = run_track(samples, options);
+  const auto stop = std::chrono::steady_clock::now();
+  (void)r;
+  return std::chrono::duration<double>(stop - start).count();
+}
+
+PyRecording read_file(const std::string& path, const std::string& format, const std::optional<std::string>& sensor,
+                 const std::string& columns, const std::string& accel_unit, const std::string& gyro_unit,
+                 const std::string& mag_unit, double rate_hz, double time_scale) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw py::value_error(path + ": no such file");
+  io::ReadOptions o;
+  o.format = format;
+  o.sensor = sensor.value_or("");
+  o.columns = columns;
+  o.accel_unit = accel_unit;
+  o.gyro_unit = gyro_unit;
+  o.mag_unit = mag_unit;
+  o.rate_hz = rate_hz;
+  o.time_scale = time_scale;
+  io::Result<io::Recording> rec = [&] {
+    py::gil_scoped_release release;
+    return io::read_recording(path, o);
+  }();
+  if (!rec.ok()) throw py::value_error(rec.error().to_string());
+  return make_recording(path, rec.value());
+}
+
+py::object evaluate(const std::string& manifest_path, const std::string& method, unsigned jobs) {
+  check_method(method);
+  const eval::Result<eval::Manifest> m = eval::read_manifest(manifest_path);
+  if (!m) throw py::value_error(m.error);
+  std::string text;
+  {
+    py::gil_scoped_release release;
+    text = eval::to_json_text(eval::run_manifest(m.value, method, jobs));
+  }
+  // The very document `footnav eval --json` writes, parsed.
+  return py::module_::import("json").attr("loads")(text);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "footnav: foot-mounted IMU tracking (Zheng & Peng 2016 and a ZUPT-aided ESKF), C++ core.";
+  register_step_dtype();
+  m.attr("STEP_DTYPE") = py::dtype::of<StepRecord>();
+  m.attr("METHODS") = py::cast(pipeline::method_names());
+  m.attr("FORMATS") = py::cast(io::format_names());
+
+  py::class_<PyTrackResult>(m, "TrackResult", R"doc(
+A tracked recording, one row per input sample:
+  t (N,) s; position (N, 3) m, ENU, origin at the first sample; velocity (N, 3) m/s, ENU;
+  quaternion (N, 4) q_b_to_w (body to world, Hamilton, w x y z); stance (N,) bool;
+  step (N,) uint32, steps ended at or before the sample; steps, one record per step
+  (footnav.STEP_DTYPE); summary, the dict of `footnav track --summary`; method.
+)doc")
+      .def_readonly("method", &PyTrackResult::method)
+      .def_readonly("t", &PyTrackResult::t)
+      .def_readonly("position", &PyTrackResult::position)
+      .def_readonly("velocity", &PyTrackResult::velocity)
+      .def_readonly("quaternion", &PyTrackResult::quaternion)
+      .def_readonly("stance", &PyTrackResult::stance)
+      .def_readonly("step", &PyTrackResult::step)
+      .def_readonly("steps", &PyTrackResult::steps)
+      .def_readonly("summary", &PyTrackResult::summary)
+      .def("__len__", [](const PyTrackResult& r) { return r.t.shape(0); })
+      .def("__repr__", [](const PyTrackResult& r) {
+        return "<footnav.TrackResult method=" + r.method + " samples=" + std::to_string(r.t.shape(0)) +
+               " steps=" + std::to_string(r.steps.shape(0)) + ">";
+      });
+
+  py::class_<PyRecording>(m, "Recording", R"doc(
+A recording as footnav reads it, in SI units and the sensor's body frame:
+  t (N,) s, the file's own clock; accel (N, 3) m/s^2, specific force (+g up at rest);
+  gyro (N, 3) rad/s; mag (N, 3) uT, or None without a magnetometer (NaN where a reading is
+  missing); format; nominal_rate_hz; stats (what the reader counted, with its warnings); path.
+)doc")
+      .def_readonly("path", &PyRecording::path)
+      .def_readonly("format", &PyRecording::format)
+      .def_readonly("nominal_rate_hz", &PyRecording::nominal_rate_hz)
+      .def_readonly("t", &PyRecording::t)
+      .def_readonly("accel", &PyRecording::accel)
+      .def_readonly("gyro", &PyRecording::gyro)
+      .def_readonly("mag", &PyRecording::mag)
+      .def_readonly("stats", &PyRecording::stats)
+      .def("__len__", [](const PyRecording& r) { return r.t.shape(0); })
+      .def("__repr__", [](const PyRecording& r) {
+        return "<footnav.Recording " + r.path + " format=" + r.format + " samples=" +
+               std::to_string(r.t.shape(0)) + (r.mag.is_none() ? " no mag" : " with mag") + ">";
+      });
+
+  m.def("track", &track, py::arg("t"), py::arg("accel"), py::arg("gyro"), py::arg("mag") = py::none(),
+        py::arg("method") = "paper", py::kw_only(), py::arg("check_finite") = true, R"doc(
+Tracks a whole recording in C++ and returns a footnav.TrackResult.
+
+t (N,) s; accel (N, 3) m/s^2, specific force in the body frame (+g up at rest); gyro (N, 3)
+rad/s, body frame; mag (N, 3) uT, body frame, or None.
+method: one of footnav.METHODS ("paper": Zheng & Peng 2016; "eskf": ZUPT-aided error-state
+Kalman filter; "eskf-smooth": the same, RTS-smoothed; "eskf-<detector>").
+check_finite: raise ValueError on NaN/Inf in t, accel or gyro (False: the tracker skips such
+samples and counts them in summary["faults"]). A NaN magnetometer row is always allowed.
+settings: keyword arguments named as the C++ settings fields, nested ones joined by "_"
+(gait_accel_threshold_mps2_sq, heading_kp, ...); footnav.default_settings(method) lists them
+with their defaults. Also use_magnetometer, smooth and mag_calibration (the dict written by
+`footnav calibrate-mag`). Unknown names, wrong shapes and bad values raise ValueError.
+)doc");
+  m.def("_core_seconds", &core_seconds, py::arg("t"), py::arg("accel"), py::arg("gyro"),
+        py::arg("mag") = py::none(), py::arg("method") = "paper",
+        "Seconds of the C++ pipeline alone on these samples (for bench_overhead.py).");
+  m.def("read", &read_file, py::arg("path"), py::arg("format") = "auto", py::arg("sensor") = py::none(),
+        py::kw_only(), py::arg("columns") = "", py::arg("accel_unit") = "m/s2", py::arg("gyro_unit") = "rad/s",
+        py::arg("mag_unit") = "uT", py::arg("rate_hz") = 0.0, py::arg("time_scale") = 1.0, R"doc(
+Reads a recording as `footnav track` does and returns a footnav.Recording.
+
+format: "auto" (by content, header and extension) or one of footnav.FORMATS; sensor: which
+sensor of a multi-sensor file (gaitmap-csv: "left_sensor" (default) or "right_sensor").
+generic-csv only: columns ("t=0,ax=1,ay=2,az=3,gx=4,gy=5,gz=6[,mx=7,my=8,mz=9]"), accel_unit
+("g" or "m/s2"), gyro_unit ("deg/s" or "rad/s"), mag_unit ("gauss", "uT" or "mG"), rate_hz
+(Hz, without a time column), time_scale (s per unit of the time column).
+Raises ValueError "file:line:column: what was expected" when the file cannot be read.
+)doc");
+  m.def("evaluate", &evaluate, py::arg("manifest_path"), py::arg("method") = "paper", py::kw_only(),
+        py::arg("jobs") = 0u, R"doc(
+Evaluates every recording of a manifest (schema footnav-manifest/1) against its truth and
+returns the document of `footnav eval --manifest PATH --json`: {"method", "recordings":
+[{"id", "metrics": {name: value}, "error": None or str}]}. jobs: threads (0: all cores).
+)doc");
+  m.def("default_settings", &default_settings, py::arg("method") = "paper",
+        "Every setting keyword `method` accepts, with its default (units in the names).");
+  register_tracker(m);
+}

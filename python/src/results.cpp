@@ -1,0 +1,161 @@
+#include "results.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace footnav::python {
+
+namespace {
+
+py::array_t<double> matrix(size_t rows, size_t cols) {
+  return py::array_t<double>({py::ssize_t(rows), py::ssize_t(cols)});
+}
+
+void put3(double* dst, const core::Vec3& v) {
+  dst[0] = double(v.x);
+  dst[1] = double(v.y);
+  dst[2] = double(v.z);
+}
+
+}  // namespace
+
+void register_step_dtype() {
+  PYBIND11_NUMPY_DTYPE(StepRecord, index, t_start_s, t_end_s, first_sample, samples, p_start_w,
+                       p_end_w, velocity_error_w, vz_max_mps, vz_min_mps, height_class, heading_rad);
+}
+
+py::array steps_array(const std::vector<core::StepEvent>& steps) {
+  py::array_t<StepRecord> out{py::ssize_t(steps.size())};
+  StepRecord* r = out.mutable_data();
+  for (const core::StepEvent& s : steps) {
+    r->index = s.index;
+    r->t_start_s = s.t_start_s;
+    r->t_end_s = s.t_end_s;
+    r->first_sample = s.first_sample;
+    r->samples = s.samples;
+    put3(r->p_start_w, s.p_start_w);
+    put3(r->p_end_w, s.p_end_w);
+    put3(r->velocity_error_w, s.velocity_error_w);
+    r->vz_max_mps = double(s.vz_max_mps);
+    r->vz_min_mps = double(s.vz_min_mps);
+    r->height_class = s.height_class;
+    r->heading_rad = double(s.heading_rad);
+    ++r;
+  }
+  return std::move(out);
+}
+
+py::dict summary_dict(const pipeline::Summary& s) {
+  py::dict d;
+  d["samples"] = s.samples;
+  d["duration_s"] = s.duration_s;
+  d["steps"] = s.steps;
+  d["distance_2d_m"] = s.distance_2d_m;
+  d["final_position_m"] = py::make_tuple(s.final_position_m[0], s.final_position_m[1], s.final_position_m[2]);
+  d["return_error_2d_m"] = s.return_error_2d_m;
+  d["return_error_3d_m"] = s.return_error_3d_m;
+  py::dict f;
+  f["nonfinite_samples"] = s.faults.nonfinite_samples;
+  f["nonfinite_mag"] = s.faults.nonfinite_mag;
+  f["repeated_timestamps"] = s.faults.repeated_timestamps;
+  f["backward_timestamps"] = s.faults.backward_timestamps;
+  f["gaps"] = s.faults.gaps;
+  f["out_of_range_samples"] = s.faults.out_of_range_samples;
+  f["out_of_range_mag"] = s.faults.out_of_range_mag;
+  f["saturated_samples"] = s.faults.saturated_samples;
+  f["attitude_resets"] = s.faults.attitude_resets;
+  d["faults"] = f;
+  d["c1_segments"] = s.c1_segments;
+  d["c2_segments"] = s.c2_segments;
+  return d;
+}
+
+PyTrackResult make_result(const std::string& method, const std::vector<core::Pose>& poses,
+                          const std::vector<core::StepEvent>& steps, const pipeline::Summary& summary) {
+  const size_t n = poses.size();
+  py::array_t<double> t{py::ssize_t(n)};
+  auto p = matrix(n, 3), v = matrix(n, 3), q = matrix(n, 4);
+  py::array_t<bool> stance{py::ssize_t(n)};
+  py::array_t<uint32_t> step{py::ssize_t(n)};
+  double* tp = t.mutable_data();
+  double* pp = p.mutable_data();
+  double* vp = v.mutable_data();
+  double* qp = q.mutable_data();
+  bool* sp = stance.mutable_data();
+  uint32_t* kp = step.mutable_data();
+  for (size_t i = 0; i < n; ++i) {
+    const core::Pose& pose = poses[i];
+    tp[i] = pose.t_s;
+    put3(pp + 3 * i, pose.p_w);
+    put3(vp + 3 * i, pose.v_w);
+    qp[4 * i] = double(pose.q_b_to_w.w);
+    qp[4 * i + 1] = double(pose.q_b_to_w.x);
+    qp[4 * i + 2] = double(pose.q_b_to_w.y);
+    qp[4 * i + 3] = double(pose.q_b_to_w.z);
+    sp[i] = pose.stance;
+    kp[i] = pose.step;
+  }
+  PyTrackResult r;
+  r.method = method;
+  r.t = std::move(t);
+  r.position = std::move(p);
+  r.velocity = std::move(v);
+  r.quaternion = std::move(q);
+  r.stance = std::move(stance);
+  r.step = std::move(step);
+  r.steps = steps_array(steps);
+  r.summary = summary_dict(summary);
+  return r;
+}
+
+PyRecording make_recording(const std::string& path, const io::Recording& rec) {
+  const size_t n = rec.samples.size();
+  py::array_t<double> t{py::ssize_t(n)};
+  auto a = matrix(n, 3), g = matrix(n, 3);
+  double* tp = t.mutable_data();
+  double* ap = a.mutable_data();
+  double* gp = g.mutable_data();
+  py::array_t<double> m;
+  double* mp = nullptr;
+  if (rec.has_mag) {
+    m = matrix(n, 3);
+    mp = m.mutable_data();
+  }
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  for (size_t i = 0; i < n; ++i) {
+    const core::ImuSample& s = rec.samples[i];
+    tp[i] = s.t_s;
+    put3(ap + 3 * i, s.accel_b);
+    put3(gp + 3 * i, s.gyro_b);
+    if (mp) {
+      // A sample without a reading in a file with a magnetometer: NaN, which the tracker
+      // takes as "no compass at this sample" (as it does the reader's own has_mag = false).
+      if (s.has_mag)
+        put3(mp + 3 * i, s.mag_b);
+      else
+        mp[3 * i] = mp[3 * i + 1] = mp[3 * i + 2] = kNaN;
+    }
+  }
+  PyRecording r;
+  r.path = path;
+  r.format = rec.format;
+  r.nominal_rate_hz = rec.nominal_rate_hz;
+  r.t = std::move(t);
+  r.accel = std::move(a);
+  r.gyro = std::move(g);
+  r.mag = mp ? py::object(std::move(m)) : py::object(py::none());
+  py::dict st;
+  st["repeated_timestamps"] = rec.stats.repeated_timestamps;
+  st["gaps"] = rec.stats.gaps;
+  st["max_dt_s"] = rec.stats.max_dt_s;
+  st["nan_fields"] = rec.stats.nan_fields;
+  st["saturated_samples"] = rec.stats.saturated_samples;
+  st["dropped_lines"] = rec.stats.dropped_lines;
+  py::list w;
+  for (const std::string& s : rec.stats.warnings) w.append(s);
+  st["warnings"] = w;
+  r.stats = st;
+  return r;
+}
+
+}  // namespace footnav::python

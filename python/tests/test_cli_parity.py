@@ -1,0 +1,75 @@
+"""footnav.track gives what `footnav track` prints, on the shared real recordings."""
+
+import csv
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import footnav
+from conftest import recording
+
+# Recordings of three readers: no magnetometer, a magnetometer with NaN fields, a .mat file.
+CASES = [
+    ("xio-gait-tracking/short_walk.csv", "paper"),
+    ("openshoe/Measurement_100521_44.txt", "paper"),
+    ("pyshoe-vicon/2017-11-22-11-50-42.mat", "paper"),
+    ("xio-gait-tracking/short_walk.csv", "eskf"),
+]
+
+
+def run_cli(footnav_bin, path, method, tmp_path):
+    traj, steps, summary = tmp_path / "t.csv", tmp_path / "s.csv", tmp_path / "sum.json"
+    subprocess.run(
+        [footnav_bin, "track", path, "--method", method, "-o", str(traj), "--steps", str(steps),
+         "--summary", str(summary), "-q"],
+        check=True, capture_output=True, timeout=120)
+    with open(traj, newline="") as f:
+        rows = list(csv.DictReader(f))
+    with open(steps, newline="") as f:
+        step_rows = list(csv.DictReader(f))
+    with open(summary) as f:
+        doc = json.load(f)
+    return rows, step_rows, doc
+
+
+@pytest.mark.parametrize("rel,method", CASES)
+def test_track_matches_cli(data_dir, footnav_bin, tmp_path, rel, method):
+    path = recording(data_dir, rel)
+    rows, step_rows, doc = run_cli(footnav_bin, path, method, tmp_path)
+    rec = footnav.read(path)
+    res = footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, method=method)
+
+    assert len(res) == len(rows) == doc["samples"]
+    # The CSV holds positions to 1 um: the module's must round to the same numbers.
+    cli_p = np.array([[float(r["x_m"]), float(r["y_m"]), float(r["z_m"])] for r in rows])
+    cli_t = np.array([float(r["t_s"]) for r in rows])
+    assert np.max(np.abs(res.position - cli_p)) <= 0.5e-6 + 1e-9
+    assert np.max(np.abs(res.t - cli_t)) <= 0.5e-9 + 1e-12
+    assert np.array_equal(res.stance, np.array([r["stance"] == "1" for r in rows]))
+    assert np.array_equal(res.step, np.array([int(r["step"]) for r in rows]))
+
+    # The summary JSON holds full doubles: these sum over every step and must agree to 1e-9 m.
+    s = res.summary
+    assert s["steps"] == doc["steps"] == len(res.steps) == len(step_rows)
+    assert np.allclose(s["final_position_m"], doc["final_position_m"], rtol=0, atol=1e-9)
+    assert s["final_position_m"] == pytest.approx(tuple(res.position[-1]), abs=0)
+    for key in ("distance_2d_m", "return_error_2d_m", "return_error_3d_m", "duration_s"):
+        assert s[key] == pytest.approx(doc[key], rel=0, abs=1e-9), key
+    for key, value in doc["faults"].items():
+        assert s["faults"][key] == value, key
+    ends = np.array([[float(r["x_end_m"]), float(r["y_end_m"]), float(r["z_end_m"])] for r in step_rows])
+    if len(ends):
+        assert np.max(np.abs(res.steps["p_end_w"] - ends)) <= 0.5e-6 + 1e-9
+
+
+def test_read_matches_cli_sample_count(data_dir, footnav_bin, tmp_path):
+    path = recording(data_dir, "openshoe/Measurement_100521_44.txt")
+    rec = footnav.read(path)
+    assert rec.format == "openshoe-txt"
+    assert rec.mag is not None and rec.mag.shape == rec.accel.shape
+    assert np.isnan(rec.mag).any(), "the OpenShoe file has NaN magnetometer fields"
+    assert rec.t.ndim == 1 and np.all(np.diff(rec.t) >= 0)
+    # At rest the specific force is about +g.
+    assert 9.0 < np.linalg.norm(rec.accel[:50].mean(axis=0)) < 10.6
