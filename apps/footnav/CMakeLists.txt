@@ -5,9 +5,11 @@ add_executable(footnav
   cmd_reproduce.cpp
   cmd_report.cpp
   cmd_simulate.cpp
+  cmd_stream.cpp
   cmd_track.cpp
   json_output.cpp
   reader_options.cpp
+  serial_port.cpp
 )
 target_link_libraries(footnav PRIVATE footnav::core footnav::pipeline footnav::io footnav::sim footnav::eval footnav::report
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

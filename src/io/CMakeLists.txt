@@ -9,6 +9,7 @@ add_library(footnav_io STATIC
   named_table.cpp
   openshoe_txt.cpp
   pyshoe_mat.cpp
+  raw_counts_csv.cpp
   read_recording.cpp
   table_reader.cpp
   text_scan.cpp

@@ -3,6 +3,7 @@
 #include "footnav/io/read_recording.hpp"
 
 #include "footnav/io/footnav_csv.hpp"
+#include "footnav/io/raw_counts_csv.hpp"
 #include "readers.hpp"
 #include "text_scan.hpp"
 
@@ -10,7 +11,7 @@ namespace footnav::io {
 
 std::vector<std::string> format_names() {
   return {"footnav-csv",  "xio-ngimu-csv", "ximu-csv",  "pyshoe-mat", "microstrain-csv",
-          "openshoe-txt", "gaitmap-csv",   "xsens-txt", "generic-csv"};
+          "openshoe-txt", "gaitmap-csv",   "xsens-txt", "raw-counts-csv", "generic-csv"};
 }
 
 Result<std::string> detect_format(const std::string& path) {
@@ -44,6 +45,7 @@ Result<std::string> detect_format(const std::string& path) {
   if (starts("Packet number") && has("Gyroscope")) return std::string("ximu-csv");
   if (starts("Time (s)") && has("Gyroscope")) return std::string("xio-ngimu-csv");
   if (starts("t_s,") && has("accel_x_mps2")) return std::string("footnav-csv");
+  if (starts("t_us,") && has("accel_x")) return std::string("raw-counts-csv");
   return IoError{path, 0, 0,
                  "unknown format (first line " + detail::quote_field(first) +
                      "): give the format, or generic-csv with columns"};
@@ -68,6 +70,7 @@ Result<Recording> read_recording(const std::string& path, const ReadOptions& opt
   if (format == "openshoe-txt") return detail::read_openshoe_txt(path);
   if (format == "gaitmap-csv") return detail::read_gaitmap_csv(path, options.sensor);
   if (format == "xsens-txt") return detail::read_xsens_txt(path);
+  if (format == "raw-counts-csv") return read_raw_counts_csv(path);
   if (format == "generic-csv") return detail::read_generic_csv(path, options);
   std::string names;
   for (const auto& n : format_names()) names += (names.empty() ? "" : ", ") + n;
