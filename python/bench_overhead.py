@@ -6,7 +6,8 @@ lasts an hour (--hours). Two timings, each the median of --repeat runs:
   core:  pipeline::track alone in C++ (footnav._core._core_seconds: the arrays are converted
          to samples first, untimed);
   batch: the whole footnav.track call (array checks, conversion, tracking, result arrays).
-The overhead is batch / core - 1.
+The overhead is batch / core - 1, of the medians and of the minima (the runs least
+disturbed by other work on a shared machine).
 
     PYTHONPATH=build/python python3 python/bench_overhead.py [--recording PATH] [--method paper]
 """
@@ -60,9 +61,11 @@ def main():
         res = footnav.track(t, accel, gyro, mag, method=args.method)
         batch.append(time.perf_counter() - start)
     c, b = statistics.median(core), statistics.median(batch)
-    print(f"core  (C++ pipeline::track): median {c:.3f} s  (runs {', '.join(f'{x:.3f}' for x in core)})")
-    print(f"batch (footnav.track):       median {b:.3f} s  (runs {', '.join(f'{x:.3f}' for x in batch)})")
-    print(f"overhead {100 * (b / c - 1):+.1f} %  ({res.summary['steps']} steps)")
+    print(f"core  (C++ pipeline::track): median {c:.3f} s  min {min(core):.3f} s  (runs {', '.join(f'{x:.3f}' for x in core)})")
+    print(f"batch (footnav.track):       median {b:.3f} s  min {min(batch):.3f} s  (runs {', '.join(f'{x:.3f}' for x in batch)})")
+    # On a shared machine the minimum is the run least disturbed by other work.
+    print(f"overhead {100 * (b / c - 1):+.1f} % (medians), {100 * (min(batch) / min(core) - 1):+.1f} % (minima)"
+          f"  ({res.summary['steps']} steps)")
     return 0
 
 

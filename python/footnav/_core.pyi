@@ -23,6 +23,8 @@ class TrackResult:
     """A tracked recording, one row per input sample."""
 
     method: str
+    poses: npt.NDArray[np.void]
+    """(N,) records (t_s, p_w, v_w, q_b_to_w, stance, step) that the arrays below view, no copy."""
     t: FloatArray
     """(N,) s."""
     position: FloatArray

@@ -75,13 +75,15 @@ std::vector<core::ImuSample> samples_from_arrays(py::handle t, py::handle accel,
     check_finite_values(ga, "gyro", true);
   }
 
-  std::vector<core::ImuSample> samples(static_cast<size_t>(n));
+  // Filled in one pass (reserve, then push_back): a sized vector would zero the memory first.
+  std::vector<core::ImuSample> samples;
+  samples.reserve(static_cast<size_t>(n));
   const double* tp = ta.data();
   const double* ap = aa.data();
   const double* gp = ga.data();
   const double* mp = has_mag ? ma.data() : nullptr;
   for (py::ssize_t i = 0; i < n; ++i) {
-    core::ImuSample& s = samples[size_t(i)];
+    core::ImuSample s;
     s.t_s = tp[i];
     s.accel_b = {core::real(ap[3 * i]), core::real(ap[3 * i + 1]), core::real(ap[3 * i + 2])};
     s.gyro_b = {core::real(gp[3 * i]), core::real(gp[3 * i + 1]), core::real(gp[3 * i + 2])};
@@ -89,6 +91,7 @@ std::vector<core::ImuSample> samples_from_arrays(py::handle t, py::handle accel,
       s.mag_b = {core::real(mp[3 * i]), core::real(mp[3 * i + 1]), core::real(mp[3 * i + 2])};
       s.has_mag = true;
     }
+    samples.push_back(s);
   }
   return samples;
 }

@@ -45,8 +45,8 @@ PyTrackResult track(py::handle t, py::handle accel, py::handle gyro, py::handle 
                     const std::string& method, bool check_finite, const py::kwargs& settings) {
   const pipeline::TrackOptions options = options_of(method, settings);
   const std::vector<core::ImuSample> samples = samples_from_arrays(t, accel, gyro, mag, check_finite);
-  const pipeline::TrackResult r = run_track(samples, options);
-  return make_result(method, r.poses, r.steps, r.summary);
+  pipeline::TrackResult r = run_track(samples, options);
+  return make_result(method, std::move(r.poses), r.steps, r.summary);
 }
 
 /// For bench_overhead.py: seconds of pipeline::track alone on these samples (converted first,
@@ -111,10 +111,12 @@ PYBIND11_MODULE(_core, m) {
 A tracked recording, one row per input sample:
   t (N,) s; position (N, 3) m, ENU, origin at the first sample; velocity (N, 3) m/s, ENU;
   quaternion (N, 4) q_b_to_w (body to world, Hamilton, w x y z); stance (N,) bool;
-  step (N,) uint32, steps ended at or before the sample; steps, one record per step
+  step (N,) uint32, steps ended at or before the sample; poses, the (N,) records these arrays
+  are views of (fields t_s, p_w, v_w, q_b_to_w, stance, step; no copy); steps, one record per step
   (footnav.STEP_DTYPE); summary, the dict of `footnav track --summary`; method.
 )doc")
       .def_readonly("method", &PyTrackResult::method)
+      .def_readonly("poses", &PyTrackResult::poses)
       .def_readonly("t", &PyTrackResult::t)
       .def_readonly("position", &PyTrackResult::position)
       .def_readonly("velocity", &PyTrackResult::velocity)

@@ -1,7 +1,9 @@
 #include "results.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <type_traits>
 
 namespace footnav::python {
 
@@ -70,39 +72,46 @@ py::dict summary_dict(const pipeline::Summary& s) {
   return d;
 }
 
-PyTrackResult make_result(const std::string& method, const std::vector<core::Pose>& poses,
+namespace {
+
+// The views below read core::Pose in place: its members must be plain doubles where numpy
+// expects them (true with core::real = double, the host build).
+static_assert(std::is_same_v<core::real, double>, "the Python module needs core::real = double");
+static_assert(std::is_standard_layout_v<core::Pose>);
+static_assert(sizeof(core::Vec3) == 3 * sizeof(double) && offsetof(core::Vec3, x) == 0);
+static_assert(sizeof(core::Quat) == 4 * sizeof(double) && offsetof(core::Quat, w) == 0);
+static_assert(sizeof(bool) == 1);
+
+py::dtype pose_dtype() {
+  py::dict d;
+  d["names"] = py::make_tuple("t_s", "p_w", "v_w", "q_b_to_w", "stance", "step");
+  d["formats"] = py::make_tuple("<f8", py::make_tuple("<f8", 3), py::make_tuple("<f8", 3),
+                                py::make_tuple("<f8", 4), "?", "<u4");
+  d["offsets"] = py::make_tuple(offsetof(core::Pose, t_s), offsetof(core::Pose, p_w), offsetof(core::Pose, v_w),
+                                offsetof(core::Pose, q_b_to_w), offsetof(core::Pose, stance),
+                                offsetof(core::Pose, step));
+  d["itemsize"] = sizeof(core::Pose);
+  return py::dtype::from_args(d);
+}
+
+}  // namespace
+
+PyTrackResult make_result(const std::string& method, std::vector<core::Pose>&& poses,
                           const std::vector<core::StepEvent>& steps, const pipeline::Summary& summary) {
-  const size_t n = poses.size();
-  py::array_t<double> t{py::ssize_t(n)};
-  auto p = matrix(n, 3), v = matrix(n, 3), q = matrix(n, 4);
-  py::array_t<bool> stance{py::ssize_t(n)};
-  py::array_t<uint32_t> step{py::ssize_t(n)};
-  double* tp = t.mutable_data();
-  double* pp = p.mutable_data();
-  double* vp = v.mutable_data();
-  double* qp = q.mutable_data();
-  bool* sp = stance.mutable_data();
-  uint32_t* kp = step.mutable_data();
-  for (size_t i = 0; i < n; ++i) {
-    const core::Pose& pose = poses[i];
-    tp[i] = pose.t_s;
-    put3(pp + 3 * i, pose.p_w);
-    put3(vp + 3 * i, pose.v_w);
-    qp[4 * i] = double(pose.q_b_to_w.w);
-    qp[4 * i + 1] = double(pose.q_b_to_w.x);
-    qp[4 * i + 2] = double(pose.q_b_to_w.y);
-    qp[4 * i + 3] = double(pose.q_b_to_w.z);
-    sp[i] = pose.stance;
-    kp[i] = pose.step;
-  }
+  // The vector moves to the heap and lives as long as the array (and every view of it).
+  auto* owned = new std::vector<core::Pose>(std::move(poses));
+  py::capsule owner(owned, [](void* p) { delete static_cast<std::vector<core::Pose>*>(p); });
+  const py::array records(pose_dtype(), {py::ssize_t(owned->size())}, {py::ssize_t(sizeof(core::Pose))},
+                          owned->data(), owner);
   PyTrackResult r;
   r.method = method;
-  r.t = std::move(t);
-  r.position = std::move(p);
-  r.velocity = std::move(v);
-  r.quaternion = std::move(q);
-  r.stance = std::move(stance);
-  r.step = std::move(step);
+  r.poses = records;
+  r.t = records[py::str("t_s")];
+  r.position = records[py::str("p_w")];
+  r.velocity = records[py::str("v_w")];
+  r.quaternion = records[py::str("q_b_to_w")];
+  r.stance = records[py::str("stance")];
+  r.step = records[py::str("step")];
   r.steps = steps_array(steps);
   r.summary = summary_dict(summary);
   return r;

@@ -42,6 +42,7 @@ py::dict summary_dict(const pipeline::Summary& summary);
 /// What footnav.track returns; each array has one row per input sample.
 struct PyTrackResult {
   std::string method;
+  py::array poses;       ///< (N,) records of core::Pose, the memory the arrays below view
   py::array t;           ///< (N,) s
   py::array position;    ///< (N, 3) m, ENU, p_w
   py::array velocity;    ///< (N, 3) m/s, ENU, v_w
@@ -52,7 +53,9 @@ struct PyTrackResult {
   py::dict summary;
 };
 
-PyTrackResult make_result(const std::string& method, const std::vector<core::Pose>& poses,
+/// The arrays are views into one block of core::Pose records that the result owns (no copy
+/// of the poses: on an hour at 400 Hz that is 140 MB less memory to fill).
+PyTrackResult make_result(const std::string& method, std::vector<core::Pose>&& poses,
                           const std::vector<core::StepEvent>& steps, const pipeline::Summary& summary);
 
 /// What footnav.read returns.

@@ -101,7 +101,7 @@ class Tracker {
       s.faults.backward_timestamps = f.backward_timestamps;
       s.faults.gaps = f.gaps;
     }
-    return make_result(options_.method, poses_, steps_, s);
+    return make_result(options_.method, std::vector<core::Pose>(poses_), steps_, s);
   }
 
   py::dict pose() const {

@@ -14,7 +14,7 @@ def _data_dir():
     return pathlib.Path(d)
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def data_dir():
     d = _data_dir()
     if not d.is_dir():
@@ -22,7 +22,7 @@ def data_dir():
     return d
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def footnav_bin():
     b = os.environ.get("FOOTNAV_BIN") or os.environ.get("FOOTNAV_BIN_BUILT", "")
     if not b or not os.access(b, os.X_OK):
