@@ -38,6 +38,15 @@ firmware-test: build
 	@command -v arm-none-eabi-g++ > /dev/null && test -n "$(QEMU_ARM)" || { echo "firmware-test: needs arm-none-eabi-g++ and qemu-system-arm, run scripts/install-deps.sh --cross" >&2; exit 1; }
 	@cd $(BUILD) && ctest --output-on-failure -R '^Firmware\.'
 
+# Speed on this machine (docs/performance.md): Google Benchmark's footnav_bench, then the
+# summary of `footnav bench` (also as $(BUILD)/bench.json). Not part of `make test`.
+BENCH_MIN_TIME ?= 0.2
+bench: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DFOOTNAV_BUILD_BENCH=ON $(CMAKE_FLAGS) > /dev/null
+	@cmake --build $(BUILD) -j $(JOBS) --target footnav footnav_bench
+	@$(BUILD)/bench/footnav_bench --benchmark_min_time=$(BENCH_MIN_TIME)
+	@$(BUILD)/apps/footnav/footnav bench --json $(BUILD)/bench.json
+
 demo: build
 	@scripts/demo.sh $(BUILD)/apps/footnav/footnav $(DEMO_DIR)
 

@@ -1,5 +1,6 @@
 add_executable(footnav
   main.cpp
+  cmd_bench.cpp
   cmd_calibrate_mag.cpp
   cmd_eval.cpp
   cmd_reproduce.cpp

@@ -13,6 +13,7 @@ void add_calibrate_mag(CLI::App& app, int* status);
 void add_eval(CLI::App& app, int* status);
 void add_reproduce(CLI::App& app, int* status);
 void add_report(CLI::App& app, int* status);
+void add_bench(CLI::App& app, int* status);
 void add_stream(CLI::App& app, int* status);
 
 }  // namespace footnav::app

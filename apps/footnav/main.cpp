@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   footnav::app::add_eval(app, &status);
   footnav::app::add_reproduce(app, &status);
   footnav::app::add_report(app, &status);
+  footnav::app::add_bench(app, &status);
   footnav::app::add_stream(app, &status);
   try {
     app.parse(argc, argv);
