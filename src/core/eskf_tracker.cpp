@@ -73,6 +73,23 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
     if (!filter_.update_block(kEskfBg, s.gyro_b - filter_.gyro_bias_b(), {vw, vw, vw}))
       ++faults_.rejected_updates;
   }
+  const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
+  if (st.use_yaw_rate_update && zd.statistic < st.yaw_rate_gate * zd.threshold) {
+    // z = 0 = (R (gyro - bg))_z. With R_true = Exp(dtheta) R: d/d dtheta = [u_y, -u_x, 0]
+    // (u = R w), d/d dbg = -(row z of R).
+    const Mat3 r = filter_.q_b_to_w().to_matrix();
+    const Vec3 u = filter_.q_b_to_w().rotate(s.gyro_b - filter_.gyro_bias_b());
+    EskfVector h;
+    h.a[kEskfTheta + 0][0] = u.y;
+    h.a[kEskfTheta + 1][0] = -u.x;
+    for (int j = 0; j < 3; ++j) h.a[kEskfBg + j][0] = -r.m[2][j];
+    const real vy = st.yaw_rate_std_rad_s * st.yaw_rate_std_rad_s * scale;
+    if (filter_.update_scalar(h, -u.z, vy)) {
+      ++diag_.yaw_rate_updates;
+    } else {
+      ++faults_.rejected_updates;
+    }
+  }
   if (st.use_level_aid) {
     if (first_stance_sample) {
       // Paper Eq. (13) in spirit: a step that changed height less than a stair is level.

@@ -12,6 +12,7 @@ PaperTracker::PaperTracker(const PaperTrackerSettings& settings)
       ahrs_(settings.ahrs),
       heading_(settings.heading),
       gait_(settings.gait),
+      zv_(settings.stance_detector),
       zupt_(settings.zupt),
       height_(settings.height),
       init_detector_(settings.gait) {
@@ -22,6 +23,7 @@ void PaperTracker::reset() {
   ahrs_.reset();
   heading_.reset(0);
   gait_.reset();
+  zv_.reset();
   init_detector_.reset();
   zupt_.begin();
   diag_ = PaperTrackerDiagnostics{};
@@ -250,18 +252,19 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   if (dt > 0) {
     const bool at_rest = init_detector_.update(Vec3{0, 0, s.accel_b.norm()}, s.gyro_b, dt);
     norm_still_s_ = at_rest ? norm_still_s_ + dt : 0;
-    if (norm_still_s_ >= settings_.relevel_after_s && !gait_.stance()) {
+    if (norm_still_s_ >= settings_.relevel_after_s && !in_stance()) {
       const Euler tilt = tilt_from_gravity(s.accel_b);
       const Euler now = ahrs_.attitude().to_euler();
       ahrs_.set_attitude(Quat::from_euler(Euler{tilt.roll, tilt.pitch, now.yaw}));
       gait_.reset();
+      zv_.reset();
       norm_still_s_ = 0;
       ++faults_.attitude_resets;
     }
   }
 
   // Attitude: time-shared fusion, the accelerometer only while the foot was still.
-  ahrs_.update(s.gyro_b, s.accel_b, dt, gait_.stance() && dt > 0);
+  ahrs_.update(s.gyro_b, s.accel_b, dt, in_stance() && dt > 0);
   const Euler e = ahrs_.attitude().to_euler();
   diag_.gyro_heading_rad = e.yaw;
   if (settings_.use_magnetometer) {
@@ -286,9 +289,14 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   const Quat q_nav = navigation_attitude();
   const Vec3 accel_w = q_nav.rotate(s.accel_b);
 
-  // Gait extraction, Eq. (9) to (11).
-  const bool stance = gait_.update(accel_w, s.gyro_b - ahrs_.gyro_bias(), dt);
-  diag_.gait = gait_.diagnostics();
+  // Gait extraction, Eq. (9) to (11), or (adaptive_stance) the adaptive SHOE detector.
+  bool stance = false;
+  if (settings_.adaptive_stance) {
+    stance = zv_.update(s.accel_b, s.gyro_b - ahrs_.gyro_bias(), dt);
+  } else {
+    stance = gait_.update(accel_w, s.gyro_b - ahrs_.gyro_bias(), dt);
+    diag_.gait = gait_.diagnostics();
+  }
 
   Pose& pose = out.pose;
   pose.t_s = s.t_s;

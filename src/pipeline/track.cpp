@@ -32,6 +32,7 @@ void summarise(const std::vector<core::ImuSample>& samples, TrackResult* result)
 
 TrackResult track_paper(const std::vector<core::ImuSample>& samples, const TrackOptions& options) {
   core::PaperTrackerSettings settings = options.paper;
+  if (options.method == "paper-adaptive") settings.adaptive_stance = true;
   settings.use_magnetometer = options.use_magnetometer && settings.use_magnetometer;
   if (options.mag_calibration) settings.mag_calibration = *options.mag_calibration;
   core::PaperTracker tracker(settings);
@@ -164,7 +165,7 @@ TrackResult track_eskf(const std::vector<core::ImuSample>& samples, const TrackO
 }  // namespace
 
 const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> kNames = {"paper",    "eskf",     "eskf-smooth",
+  static const std::vector<std::string> kNames = {"paper",    "paper-adaptive", "eskf", "eskf-smooth",
                                                   "eskf-shoe", "eskf-are", "eskf-mag",
                                                   "eskf-mv",  "eskf-paperzv"};
   return kNames;
@@ -176,12 +177,12 @@ bool is_method(const std::string& name) {
 }
 
 TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOptions& options) {
-  if (options.method == "paper") return track_paper(samples, options);
+  if (options.method == "paper" || options.method == "paper-adaptive") return track_paper(samples, options);
   core::ZeroVelocityStatistic unused{};
   if (eskf_detector(options.method, &unused))
     return track_eskf(samples, options, options.smooth || options.method == "eskf-smooth");
   TrackResult result;
-  result.error = "unknown method `" + options.method + "` (expected one of paper, eskf, eskf-smooth, "
+  result.error = "unknown method `" + options.method + "` (expected one of paper, paper-adaptive, eskf, eskf-smooth, "
                  "eskf-shoe, eskf-are, eskf-mag, eskf-mv, eskf-paperzv)";
   return result;
 }

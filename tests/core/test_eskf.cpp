@@ -167,3 +167,28 @@ TEST(EskfTracker, SameWalkAtOneHundredTwoHundredAndFourHundredHertzGivesTheSameT
   EXPECT_LT((end[0] - end[1]).norm(), 0.3);
   EXPECT_LT((end[1] - end[2]).norm(), 0.3);
 }
+
+// A standing foot whose vertical gyro bias appears after start-up: zero-velocity updates
+// cannot see it (the heading drifts at the bias), the heading-rate update estimates it.
+TEST(EskfTracker, HeadingRateUpdateEstimatesTheVerticalGyroBiasInStance) {
+  const double dt = 0.01, bias_z = 0.01;
+  double yaw_abs[2] = {0, 0};
+  for (int on = 0; on < 2; ++on) {
+    EskfTrackerSettings st;
+    st.use_yaw_rate_update = on != 0;
+    EskfTracker tracker(st);
+    Pose last;
+    for (int i = 0; i < 3000; ++i) {
+      ImuSample s;
+      s.t_s = i * dt;
+      s.accel_b = {0, 0, kStandardGravity_mps2};
+      s.gyro_b = {0, 0, real(i < 100 ? 0.0 : bias_z)};  // clean during the start-up average
+      last = tracker.push(s).pose;
+    }
+    yaw_abs[on] = std::fabs(double(last.q_b_to_w.to_euler().yaw));
+    if (on) EXPECT_NEAR(tracker.filter().gyro_bias_b().z, bias_z, 0.2 * bias_z);
+    if (on) EXPECT_GT(tracker.diagnostics().yaw_rate_updates, 2000u);
+  }
+  EXPECT_GT(yaw_abs[0], 0.2);               // 29 s at 0.01 rad/s unaided
+  EXPECT_LT(yaw_abs[1], 0.25 * yaw_abs[0]);  // held once the bias is estimated
+}

@@ -27,6 +27,13 @@ struct EskfTrackerSettings {
   /// recordings it multiplied the closed-loop errors by 10 to 60).
   bool use_zaru = false;
   real zaru_rate_std_rad_s = real(0.02);     ///< rad/s per sample at reference_dt_s: stance micro-rotation
+  /// Heading-rate update in stance: the world-vertical component of the angular rate is zero.
+  /// The heel-to-toe roll that rules out the full ZARU turns about a horizontal axis, so this
+  /// one component stays valid, and it makes the vertical gyro bias (the heading drift that
+  /// zero-velocity updates cannot see) observable.
+  bool use_yaw_rate_update = false;  // off: on the real recordings it helps the slow walk (0.165 -> 0.06 m) but the foot pivots in turns (docs/eskf.md)
+  real yaw_rate_std_rad_s = real(0.05);      ///< rad/s per sample at reference_dt_s
+  real yaw_rate_gate = real(0.1);            ///< only where T < gate * threshold (mid-stance, no pivot)
   bool use_level_aid = true;                 ///< height pseudo-measurement after level steps
   real level_step_max_m = real(0.1);         ///< m: |height change| of a level step (a stair is >= 0.15 m)
   real level_height_std_m = real(0.01);      ///< m per sample at reference_dt_s
@@ -56,6 +63,7 @@ struct EskfTrackerDiagnostics {
   bool initialised = false;
   uint32_t zupts = 0;         ///< zero-velocity updates applied
   uint32_t level_aids = 0;    ///< height pseudo-measurements applied
+  uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
   uint32_t short_swings = 0;  ///< swings shorter than min_swing_s (not steps)
   ZeroVelocityDiagnostics detector;
 };

@@ -18,6 +18,7 @@
 #include "footnav/core/height_compensator.hpp"
 #include "footnav/core/mag_calibration.hpp"
 #include "footnav/core/sample.hpp"
+#include "footnav/core/zero_velocity_detector.hpp"
 #include "footnav/core/zupt_smoother.hpp"
 
 namespace footnav::core {
@@ -26,6 +27,11 @@ struct PaperTrackerSettings {
   AhrsSettings ahrs;
   HeadingFusionSettings heading;
   GaitDetectorSettings gait;
+  /// Beyond the paper (method "paper-adaptive"): stance from the adaptive-threshold SHOE
+  /// detector of zero_velocity_detector.hpp instead of Eq. (9-11), whose fixed thresholds fail
+  /// on running and crawling. The rest of the chain is the paper's. false: the pure paper.
+  bool adaptive_stance = false;
+  ZeroVelocityDetectorSettings stance_detector;
   ZuptSmootherSettings zupt;
   HeightCompensatorSettings height;
   MagCalibration mag_calibration;      ///< Eq. (1, 2), identity when not calibrated
@@ -103,11 +109,13 @@ class PaperTracker {
   Quat navigation_attitude() const;
   bool compass_disturbed(const Vec3& mag_cal, const Euler& attitude);
   StepEvent finish_step(double t_s, StepCorrection* correction);
+  bool in_stance() const { return settings_.adaptive_stance ? zv_.stance() : gait_.stance(); }
 
   PaperTrackerSettings settings_;
   Ahrs ahrs_;
   HeadingFusion heading_;
   GaitDetector gait_;
+  ZeroVelocityDetector zv_;  ///< used instead of gait_ when adaptive_stance
   ZuptSmoother zupt_;
   HeightCompensator height_;
   PaperTrackerDiagnostics diag_;

@@ -17,7 +17,8 @@
 
 namespace footnav::pipeline {
 
-/// The method names track() accepts: "paper" (Zheng & Peng 2016), "eskf" (zero-velocity-aided
+/// The method names track() accepts: "paper" (Zheng & Peng 2016), "paper-adaptive" (the
+/// paper's chain with the adaptive-threshold stance detector instead of Eq. 9-11), "eskf" (zero-velocity-aided
 /// error-state Kalman filter), "eskf-smooth" (the same, Rauch-Tung-Striebel smoothed, offline),
 /// and "eskf-<detector>" (shoe, are, mag, mv, paperzv: the ESKF with that zero-velocity
 /// statistic instead of the default SHOE).

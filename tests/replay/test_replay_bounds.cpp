@@ -1,0 +1,91 @@
+// The accuracy bounds of the real-recordings and beyond-the-paper specifications that each
+// method meets today, held as regressions on the shared recordings (FOOTNAV_DATA). One manifest
+// run per method; a bound that a method does not meet yet is not listed here (docs/eskf.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "footnav/eval/run_manifest.hpp"
+#include "test_paths.hpp"
+
+namespace footnav::eval {
+namespace {
+
+using Table = std::map<std::string, std::map<std::string, double>>;  // id -> metric -> value
+
+bool run(const std::string& method, Table* table) {
+  const std::filesystem::path manifest = std::filesystem::path(footnav::test::data_dir()) / "manifest.json";
+  if (!std::filesystem::exists(manifest)) return false;
+  const auto m = read_manifest(manifest);
+  EXPECT_TRUE(m.ok()) << m.error;
+  if (!m.ok()) return true;
+  const ManifestResults r = run_manifest(m.value, method, 2);
+  for (const RecordingResult& rec : r.recordings) {
+    EXPECT_TRUE(rec.ok()) << method << " " << rec.id << ": " << rec.error;
+    for (const auto& [name, v] : rec.metrics) (*table)[rec.id][name] = v;
+  }
+  return true;
+}
+
+/// The metric, or NaN (which fails every bound) if the recording or metric is missing.
+double metric(const Table& t, const std::string& id, const std::string& name) {
+  const auto r = t.find(id);
+  if (r == t.end()) return std::nan("");
+  const auto v = r->second.find(name);
+  return v == r->second.end() ? std::nan("") : v->second;
+}
+
+void expect_at_most(const Table& t, const std::string& id, const std::string& name, double bound) {
+  const double v = metric(t, id, name);
+  EXPECT_TRUE(v <= bound) << id << " " << name << " = " << v << ", bound " << bound;
+}
+
+void expect_strides_exact(const Table& t, const std::string& id) {
+  const double d = metric(t, id, "strides_detected"), n = metric(t, id, "strides_true");
+  EXPECT_TRUE(std::isfinite(n) && d == n) << id << ": " << d << " strides of " << n;
+}
+
+void expect_height_sign(const Table& t, const std::string& id, double sign) {
+  const double dh = metric(t, id, "height_change_m");
+  EXPECT_TRUE(dh * sign > 0) << id << ": height change " << dh << " m, expected sign " << sign;
+}
+
+TEST(ReplayBounds, EskfHoldsTheBoundsItMeets) {
+  Table t;
+  if (!run("eskf", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
+  // Beyond the paper: closed loop within 0.2 % and 0.15 m in 3D.
+  expect_at_most(t, "xio-long-walk", "return_error_pct", 0.2);
+  expect_at_most(t, "xio-long-walk", "return_error_3d_m", 0.15);
+  for (const char* id : {"microstrain-31", "microstrain-17", "xsens-1-1-left", "xsens-1-1-right"})
+    expect_strides_exact(t, id);
+  expect_height_sign(t, "gaitmap-stairs-up-left", +1);
+  expect_height_sign(t, "gaitmap-stairs-up-right", +1);
+  expect_height_sign(t, "gaitmap-stairs-down-left", -1);
+  expect_height_sign(t, "gaitmap-stairs-down-right", -1);
+  // Real recordings (paper-chain bounds), met by the ESKF too.
+  for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-27-11-11-24"})
+    expect_at_most(t, id, "armse_2d_m", 0.10);
+  expect_at_most(t, "xio-long-walk", "return_error_pct", 0.5);
+  expect_at_most(t, "openshoe-44", "return_error_pct", 0.5);
+  expect_at_most(t, "microstrain-17", "footprint_rmse_m", 0.25);
+  const double d34 = metric(t, "microstrain-34", "strides_detected");
+  EXPECT_TRUE(std::fabs(d34 - metric(t, "microstrain-34", "strides_true")) <= 1) << d34;
+}
+
+TEST(ReplayBounds, PaperHoldsTheBoundsItMeets) {
+  Table t;
+  if (!run("paper", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
+  for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2018-02-09-11-16-53"})
+    expect_at_most(t, id, "armse_2d_m", 0.10);
+  expect_strides_exact(t, "microstrain-31");
+  expect_strides_exact(t, "microstrain-17");
+  expect_height_sign(t, "gaitmap-stairs-up-right", +1);
+  expect_height_sign(t, "gaitmap-stairs-down-left", -1);
+  expect_height_sign(t, "gaitmap-stairs-down-right", -1);
+}
+
+}  // namespace
+}  // namespace footnav::eval
