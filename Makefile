@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 DEMO_DIR ?= $(BUILD)/demo
 
-.PHONY: all deps configure build test demo bench clean size firmware-test
+.PHONY: all deps configure build test demo bench clean test-sanitize fuzz size firmware-test
 
 all: build
 
@@ -52,3 +52,18 @@ demo: build
 
 clean:
 	rm -rf $(BUILD)
+
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer (CMake preset "asan").
+test-sanitize: deps
+	@cmake --preset asan > /dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan -j $(JOBS)
+
+# libFuzzer targets (preset "fuzz", clang 14): each runs FUZZ_SECONDS on its own corpus,
+# seeded by footnav_fuzz_seeds. CI runs them briefly as a smoke test (FUZZ_SECONDS=30).
+FUZZ_SECONDS ?= 600
+fuzz:
+	@scripts/install-deps.sh clang-14 libclang-rt-14-dev
+	@cmake --preset fuzz > /dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@fuzz/run.sh build-fuzz $(FUZZ_SECONDS)

@@ -11,20 +11,20 @@
 namespace footnav::io::detail {
 
 Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o) {
-  const std::string where = "generic-csv options";
+  const std::string& where = path;  // option errors name the file they were given for
   if (o.columns.empty())
-    return IoError{where, 0, 0, "columns is empty, expected e.g. 't=0,ax=1,ay=2,az=3,gx=4,gy=5,gz=6'"};
+    return IoError{where, 0, 0, "generic-csv option columns is empty, expected e.g. 't=0,ax=1,ay=2,az=3,gx=4,gy=5,gz=6'"};
   double accel_scale, gyro_scale, mag_scale;
   if (o.accel_unit == "g") accel_scale = core::kStandardGravity_mps2;
   else if (o.accel_unit == "m/s2" || o.accel_unit == "m/s^2") accel_scale = 1;
-  else return IoError{where, 0, 0, "accel_unit '" + o.accel_unit + "', expected g or m/s2"};
+  else return IoError{where, 0, 0, "generic-csv option accel_unit '" + o.accel_unit + "', expected g or m/s2"};
   if (o.gyro_unit == "deg/s") gyro_scale = core::kDegToRad;
   else if (o.gyro_unit == "rad/s") gyro_scale = 1;
-  else return IoError{where, 0, 0, "gyro_unit '" + o.gyro_unit + "', expected deg/s or rad/s"};
+  else return IoError{where, 0, 0, "generic-csv option gyro_unit '" + o.gyro_unit + "', expected deg/s or rad/s"};
   if (o.mag_unit == "gauss" || o.mag_unit == "G") mag_scale = core::kGaussToMicrotesla;
   else if (o.mag_unit == "uT") mag_scale = 1;
   else if (o.mag_unit == "mG") mag_scale = core::kGaussToMicrotesla / 1000;
-  else return IoError{where, 0, 0, "mag_unit '" + o.mag_unit + "', expected gauss, uT or mG"};
+  else return IoError{where, 0, 0, "generic-csv option mag_unit '" + o.mag_unit + "', expected gauss, uT or mG"};
 
   TableSpec spec;
   std::vector<std::string_view> items;
@@ -35,7 +35,7 @@ Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o
     double idx;
     if (eq == std::string_view::npos || !parse_double(item.substr(eq + 1), idx) || idx < 0 ||
         idx != std::floor(idx) || idx > 10000)
-      return IoError{where, 0, 0, "columns item " + quote_field(item) +
+      return IoError{where, 0, 0, "generic-csv option columns item " + quote_field(item) +
                                       ", expected name=field index, e.g. ax=1"};
     const std::string_view key = trim(item.substr(0, eq));
     const int i = int(idx);
@@ -49,18 +49,18 @@ Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o
       if (key[0] == 'm') p = &spec.mag[k], scale = mag_scale;
     }
     if (p == nullptr)
-      return IoError{where, 0, 0, "unknown columns name '" + std::string(key) +
+      return IoError{where, 0, 0, "generic-csv option unknown columns name '" + std::string(key) +
                                       "', expected t, ax, ay, az, gx, gy, gz, mx, my, mz"};
     *p = {i, scale, -1};
   }
   for (int k = 0; k < 3; ++k)
     if (spec.accel[k].index < 0 || spec.gyro[k].index < 0)
-      return IoError{where, 0, 0, "columns must name ax, ay, az, gx, gy and gz"};
+      return IoError{where, 0, 0, "generic-csv option columns must name ax, ay, az, gx, gy and gz"};
   const int mags = (spec.mag[0].index >= 0) + (spec.mag[1].index >= 0) + (spec.mag[2].index >= 0);
-  if (mags != 0 && mags != 3) return IoError{where, 0, 0, "columns must name all of mx, my, mz or none"};
+  if (mags != 0 && mags != 3) return IoError{where, 0, 0, "generic-csv option columns must name all of mx, my, mz or none"};
   if (spec.time.index < 0) {
     if (!(o.rate_hz > 0))
-      return IoError{where, 0, 0, "no time column (t=...) and no rate_hz, expected one of them"};
+      return IoError{where, 0, 0, "generic-csv option no time column (t=...) and no rate_hz, expected one of them"};
     spec.rate_hz = o.rate_hz;
   }
 

@@ -10,7 +10,7 @@ namespace footnav::io::detail {
 
 namespace {
 
-constexpr uint32_t kMiInt32 = 5, kMiMatrix = 14, kMiCompressed = 15;
+constexpr uint32_t kMiInt8 = 1, kMiInt32 = 5, kMiUint32 = 6, kMiMatrix = 14, kMiCompressed = 15;
 constexpr size_t kMaxInflated = size_t(1) << 29;  // 512 MiB: far above any recording
 constexpr int kMaxDepth = 16;                     // cells in structs in cells...
 
@@ -31,12 +31,15 @@ struct Checker {
   std::optional<IoError> elements(std::string_view data, size_t base, int depth, bool in_matrix) const {
     if (depth > kMaxDepth) return error(base, "variables nested too deep");
     size_t at = 0;
-    uint64_t dims_product = 1;
-    bool have_dims = false;
+    int index = 0;  // sub-element number inside a matrix: 0 flags, 1 dimensions, 2 name
     while (at + 4 <= data.size()) {
       const uint32_t tag = u32(data.data() + at);
       if ((tag >> 16) != 0) {  // small element: 2-byte count, 2-byte type, 4 bytes of data
         if ((tag >> 16) > 4) return error(base + at, "small element of more than 4 bytes");
+        if (in_matrix && index < 2) return error(base + at, "array flags or dimensions missing");
+        if (in_matrix && index == 2 && (tag & 0xffff) != kMiInt8)
+          return error(base + at, "variable name is not miINT8 text");
+        ++index;
         at += 8;
         continue;
       }
@@ -56,17 +59,25 @@ struct Checker {
         at += 8 + size_t(nbytes);  // compressed elements are not padded
         continue;
       }
-      if (type == kMiMatrix) {
-        if (auto e = elements(body, base + at + 8, depth + 1, true)) return e;
-      } else if (in_matrix && type == kMiInt32 && !have_dims && at > 0) {
-        // The dimensions (second sub-element): at least one byte per element must follow.
-        have_dims = true;
+      if (in_matrix && index == 0 && (type != kMiUint32 || nbytes != 8))
+        return error(base + at, "array flags are not 8 bytes of miUINT32");
+      if (in_matrix && index == 1) {
+        // Dimensions: miINT32, at least two; at least one byte per element must follow.
+        if (type != kMiInt32 || nbytes < 8 || nbytes % 4 != 0)
+          return error(base + at, "dimensions are not two or more miINT32 values");
+        uint64_t product = 1;
         for (size_t k = 0; k + 4 <= body.size(); k += 4) {
-          dims_product *= u32(body.data() + k);
-          if (dims_product > data.size())
+          product *= u32(body.data() + k);
+          if (product > data.size())
             return error(base + at, "dimensions need more elements than the variable has bytes");
         }
       }
+      if (in_matrix && index == 2 && type != kMiInt8)
+        return error(base + at, "variable name is not miINT8 text");
+      if (type == kMiMatrix) {
+        if (auto e = elements(body, base + at + 8, depth + 1, true)) return e;
+      }
+      ++index;
       at += 8 + size_t((nbytes + 7) / 8 * 8);
     }
     return std::nullopt;
