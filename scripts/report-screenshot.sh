@@ -17,7 +17,11 @@ trap 'rm -rf "$tmp"' EXIT
 # Relative names, so that the page names no folder of this machine.
 cd "$tmp"
 "$bin" simulate --scenario paper-4 --seed 1 --rate 100 -q -o walk.csv --truth truth.csv
-"$bin" report walk.csv --truth truth.csv --title "Simulated walk: paper-4 (two floors)" -q -o report.html
+# As the paper does before walking: calibrate the magnetometer on a turning motion of the same sensor.
+"$bin" simulate --scenario mag-calibration --seed 1 --rate 100 -q -o turn.csv
+"$bin" calibrate-mag turn.csv -o mag.json > /dev/null
+"$bin" report walk.csv --truth truth.csv --mag-cal mag.json --method paper \
+  --title "Simulated walk: paper-4 (two floors), paper method" -q -o report.html
 mkdir -p profile
 "$chromium" --headless --no-sandbox --disable-gpu --disable-background-networking \
   --disable-component-update --disable-sync --no-first-run --user-data-dir="$tmp/profile" \
