@@ -1,4 +1,5 @@
-// push() must never touch the heap: every allocation is counted by a replaced operator new.
+// push() of each tracker must never touch the heap: every allocation is counted by a
+// replaced operator new (hence an executable of its own).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -7,6 +8,7 @@
 #include <new>
 
 #include "footnav/core/conventions.hpp"
+#include "footnav/core/eskf_tracker.hpp"
 #include "footnav/core/paper_tracker.hpp"
 
 namespace {
@@ -39,5 +41,23 @@ TEST(NoAllocation, PaperTrackerPushAllocatesNothing) {
     (void)tracker.push(s);
   }
   EXPECT_GT(tracker.steps(), 10u);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(NoAllocation, EskfTrackerPushAllocatesNothing) {
+  EskfTracker tracker;
+  const long before = g_allocations.load();
+  double t = 0;
+  for (int i = 0; i < 20000; ++i, t += 0.005) {
+    ImuSample s;
+    s.t_s = (i % 501 == 0) ? t - 0.005 : t;  // some repeated timestamps
+    const bool swing = (i / 100) % 2 == 1;
+    s.accel_b = {swing ? 8.0 * std::sin(i * 0.1) : 0.0, 0.0, kStandardGravity_mps2};
+    s.gyro_b = {0.0, swing ? 4.0 : 0.0, 0.0};
+    if (i % 997 == 0) s.accel_b.x = NAN;
+    (void)tracker.push(s);
+  }
+  EXPECT_GT(tracker.steps(), 10u);
+  EXPECT_GT(tracker.faults().nonfinite_samples, 0u);
   EXPECT_EQ(g_allocations.load() - before, 0);
 }
