@@ -38,17 +38,8 @@ int run_report(const ReportArgs& a) {
     return 1;
   }
   pipeline::TrackOptions options;
-  options.method = a.method;
-  options.use_magnetometer = !a.no_mag;
+  if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options)) return 1;
   options.record_diagnostics = true;
-  if (!a.mag_cal_path.empty()) {
-    auto cal = read_mag_calibration(a.mag_cal_path);
-    if (!cal.ok()) {
-      print_error(cal.error().to_string());
-      return 1;
-    }
-    options.mag_calibration = cal.value();
-  }
   std::optional<report::Truth> truth;
   if (!a.truth.empty()) {
     auto t = report::read_truth(a.truth);

@@ -36,17 +36,8 @@ int run_track(const TrackArgs& a) {
     return 1;
   }
   pipeline::TrackOptions options;
-  options.method = a.method;
+  if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options)) return 1;
   options.smooth = a.smooth;
-  options.use_magnetometer = !a.no_mag;
-  if (!a.mag_cal_path.empty()) {
-    auto cal = read_mag_calibration(a.mag_cal_path);
-    if (!cal.ok()) {
-      print_error(cal.error().to_string());
-      return 1;
-    }
-    options.mag_calibration = cal.value();
-  }
   const pipeline::TrackResult result = pipeline::track(rec.value().samples, options);
   if (!result.error.empty()) {
     print_error(result.error);

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "json_output.hpp"
+
 namespace footnav::app {
 
 void add_reader_options(CLI::App* cmd, io::ReadOptions* o) {
@@ -17,6 +19,20 @@ void add_reader_options(CLI::App* cmd, io::ReadOptions* o) {
   cmd->add_option("--gyro-unit", o->gyro_unit, "generic-csv: deg/s|rad/s")->capture_default_str();
   cmd->add_option("--mag-unit", o->mag_unit, "generic-csv: gauss|uT|mG")->capture_default_str();
   cmd->add_option("--rate", o->rate_hz, "generic-csv: sample rate (Hz) when there is no time column");
+}
+
+bool tracking_options(const std::string& method, bool no_mag, const std::string& mag_cal_path,
+                      pipeline::TrackOptions* options) {
+  options->method = method;
+  options->use_magnetometer = !no_mag;
+  if (mag_cal_path.empty()) return true;
+  auto cal = read_mag_calibration(mag_cal_path);
+  if (!cal.ok()) {
+    print_error(cal.error().to_string());
+    return false;
+  }
+  options->mag_calibration = cal.value();
+  return true;
 }
 
 void print_error(const std::string& message) { fmt::print(stderr, "footnav: {}\n", message); }

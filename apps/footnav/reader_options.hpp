@@ -4,10 +4,16 @@
 #include <CLI/CLI.hpp>
 
 #include "footnav/io/read_recording.hpp"
+#include "footnav/pipeline/track.hpp"
 
 namespace footnav::app {
 
 void add_reader_options(CLI::App* cmd, io::ReadOptions* options);
+
+/// Tracking options shared by track and report: the method, the magnetometer switch and an
+/// optional calibration file. Prints the error and returns false when the file is bad.
+bool tracking_options(const std::string& method, bool no_mag, const std::string& mag_cal_path,
+                      pipeline::TrackOptions* options);
 
 /// Prints "footnav: <error>" on stderr (one line).
 void print_error(const std::string& message);
