@@ -11,6 +11,27 @@ namespace {
 using core::CompassOutlierPolicy;
 using core::ZeroVelocityStatistic;
 
+/// The zero-velocity detector's fields, each name after `prefix` (shared by both methods).
+template <class V>
+void visit_detector(const std::string& prefix, core::ZeroVelocityDetectorSettings& d, V&& v) {
+  v(prefix + "statistic", d.statistic);
+  v(prefix + "window_s", d.window_s);
+  v(prefix + "accel_noise_mps2", d.accel_noise_mps2);
+  v(prefix + "gyro_noise_rad_s", d.gyro_noise_rad_s);
+  v(prefix + "paper_accel_threshold_mps2_sq", d.paper_accel_threshold_mps2_sq);
+  v(prefix + "paper_gyro_threshold_rad_s_sq", d.paper_gyro_threshold_rad_s_sq);
+  v(prefix + "threshold", d.threshold);
+  v(prefix + "adaptive", d.adaptive);
+  v(prefix + "adaptive_fraction", d.adaptive_fraction);
+  v(prefix + "peak_ratio", d.peak_ratio);
+  v(prefix + "memory_s", d.memory_s);
+  v(prefix + "threshold_min", d.threshold_min);
+  v(prefix + "threshold_max", d.threshold_max);
+  v(prefix + "hysteresis_ratio", d.hysteresis_ratio);
+  v(prefix + "min_stance_s", d.min_stance_s);
+  v(prefix + "min_swing_s", d.min_swing_s);
+}
+
 /// Calls v(name, field) for every field of the paper's settings, in the header's order.
 /// mag_calibration and use_magnetometer are TrackOptions' own (see apply_settings).
 template <class V>
@@ -30,6 +51,8 @@ void visit(core::PaperTrackerSettings& s, V&& v) {
   v("gait_lowpass_cutoff_hz", s.gait.lowpass_cutoff_hz);
   v("gait_min_stance_s", s.gait.min_stance_s);
   v("gait_min_swing_s", s.gait.min_swing_s);
+  v("adaptive_stance", s.adaptive_stance);
+  visit_detector("stance_detector_", s.stance_detector, v);
   v("zupt_a", s.zupt.a);
   v("zupt_b", s.zupt.b);
   v("height_enabled", s.height.enabled);
@@ -66,26 +89,14 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("filter_init_yaw_std_rad", s.filter.init_yaw_std_rad);
   v("filter_init_accel_bias_std_mps2", s.filter.init_accel_bias_std_mps2);
   v("filter_init_gyro_bias_std_rad_s", s.filter.init_gyro_bias_std_rad_s);
-  v("detector_statistic", s.detector.statistic);
-  v("detector_window_s", s.detector.window_s);
-  v("detector_accel_noise_mps2", s.detector.accel_noise_mps2);
-  v("detector_gyro_noise_rad_s", s.detector.gyro_noise_rad_s);
-  v("detector_paper_accel_threshold_mps2_sq", s.detector.paper_accel_threshold_mps2_sq);
-  v("detector_paper_gyro_threshold_rad_s_sq", s.detector.paper_gyro_threshold_rad_s_sq);
-  v("detector_threshold", s.detector.threshold);
-  v("detector_adaptive", s.detector.adaptive);
-  v("detector_adaptive_fraction", s.detector.adaptive_fraction);
-  v("detector_peak_ratio", s.detector.peak_ratio);
-  v("detector_memory_s", s.detector.memory_s);
-  v("detector_threshold_min", s.detector.threshold_min);
-  v("detector_threshold_max", s.detector.threshold_max);
-  v("detector_hysteresis_ratio", s.detector.hysteresis_ratio);
-  v("detector_min_stance_s", s.detector.min_stance_s);
-  v("detector_min_swing_s", s.detector.min_swing_s);
+  visit_detector("detector_", s.detector, v);
   v("reference_dt_s", s.reference_dt_s);
   v("zupt_velocity_std_mps", s.zupt_velocity_std_mps);
   v("use_zaru", s.use_zaru);
   v("zaru_rate_std_rad_s", s.zaru_rate_std_rad_s);
+  v("use_yaw_rate_update", s.use_yaw_rate_update);
+  v("yaw_rate_std_rad_s", s.yaw_rate_std_rad_s);
+  v("yaw_rate_gate", s.yaw_rate_gate);
   v("use_level_aid", s.use_level_aid);
   v("level_step_max_m", s.level_step_max_m);
   v("level_height_std_m", s.level_height_std_m);
@@ -145,32 +156,32 @@ struct Setter {
   const py::dict& kwargs;
   std::set<std::string>* used;
 
-  bool take(const char* name, py::handle* h) const {
-    if (!kwargs.contains(name)) return false;
-    *h = kwargs[name];
+  bool take(const std::string& name, py::handle* h) const {
+    if (!kwargs.contains(py::str(name))) return false;
+    *h = kwargs[py::str(name)];
     used->insert(name);
     return true;
   }
-  void operator()(const char* name, core::real& field) const {
+  void operator()(const std::string& name, core::real& field) const {
     py::handle h;
     if (!take(name, &h)) return;
-    const double v = finite_number(h, std::string("setting ") + name);
+    const double v = finite_number(h, "setting " + name);
     field = core::real(v);
   }
-  void operator()(const char* name, bool& field) const {
+  void operator()(const std::string& name, bool& field) const {
     py::handle h;
     if (!take(name, &h)) return;
     // Python's bool or numpy's; 0 and 1 are numbers and say less than True and False.
     if (!is_bool(h))
-      throw py::value_error(std::string("setting ") + name + ": expected True or False, got " +
+      throw py::value_error("setting " + name + ": expected True or False, got " +
                             py::cast<std::string>(py::repr(h)));
     field = PyObject_IsTrue(h.ptr()) == 1;
   }
-  void operator()(const char* name, CompassOutlierPolicy& field) const {
+  void operator()(const std::string& name, CompassOutlierPolicy& field) const {
     py::handle h;
     if (take(name, &h)) field = enum_value(kPolicies, name, h);
   }
-  void operator()(const char* name, ZeroVelocityStatistic& field) const {
+  void operator()(const std::string& name, ZeroVelocityStatistic& field) const {
     py::handle h;
     if (take(name, &h)) field = enum_value(kStatistics, name, h);
   }
@@ -179,10 +190,10 @@ struct Setter {
 /// Puts every field into a dict, for default_settings().
 struct Getter {
   py::dict* out;
-  void operator()(const char* name, core::real& f) const { (*out)[name] = double(f); }
-  void operator()(const char* name, bool& f) const { (*out)[name] = f; }
-  void operator()(const char* name, CompassOutlierPolicy& f) const { (*out)[name] = enum_name(kPolicies, f); }
-  void operator()(const char* name, ZeroVelocityStatistic& f) const { (*out)[name] = enum_name(kStatistics, f); }
+  void operator()(const std::string& name, core::real& f) const { (*out)[py::str(name)] = double(f); }
+  void operator()(const std::string& name, bool& f) const { (*out)[py::str(name)] = f; }
+  void operator()(const std::string& name, CompassOutlierPolicy& f) const { (*out)[py::str(name)] = enum_name(kPolicies, f); }
+  void operator()(const std::string& name, ZeroVelocityStatistic& f) const { (*out)[py::str(name)] = enum_name(kStatistics, f); }
 };
 
 /// The 3-vector `key` of a calibration dict.
@@ -230,7 +241,7 @@ core::MagCalibration mag_calibration_of(py::handle h) {
   return cal;
 }
 
-bool is_eskf(const std::string& method) { return method != "paper"; }
+bool is_eskf(const std::string& method) { return method.rfind("eskf", 0) == 0; }
 
 }  // namespace
 

@@ -42,8 +42,9 @@ class Tracker {
   }
 
   void reset() {
-    if (options_.method == "paper") {
+    if (options_.method.rfind("paper", 0) == 0) {
       core::PaperTrackerSettings s = options_.paper;
+      if (options_.method == "paper-adaptive") s.adaptive_stance = true;  // as pipeline::track
       s.use_magnetometer = options_.use_magnetometer && s.use_magnetometer;
       if (options_.mag_calibration) s.mag_calibration = *options_.mag_calibration;
       paper_.emplace(s);
@@ -184,7 +185,7 @@ Streaming tracker: push samples as they arrive, get the steps as they end.
 
 Tracker(method="paper", *, check_finite=True, keep_history=True, on_step=None, **settings)
 
-method: "paper" (Zheng & Peng 2016) or a causal ESKF method ("eskf", "eskf-shoe", "eskf-are",
+method: "paper" (Zheng & Peng 2016), "paper-adaptive", or a causal ESKF method ("eskf", "eskf-shoe", "eskf-are",
 "eskf-mag", "eskf-mv", "eskf-paperzv"); smoothing is offline (footnav.track).
 settings: as for footnav.track (footnav.default_settings(method) lists them).
 on_step: called with each finished step record (a numpy record of footnav.STEP_DTYPE).

@@ -81,6 +81,9 @@ def test_defaults_are_the_cpp_defaults():
     assert d["heading_outlier_policy"] in ("clamp", "reject")
     e = footnav.default_settings("eskf")
     assert e["detector_statistic"] == "shoe" and "filter_gyro_noise_density" in e
+    assert e["use_yaw_rate_update"] is False and "stance_detector_threshold" not in e
+    pa = footnav.default_settings("paper-adaptive")
+    assert pa["adaptive_stance"] is False and pa["stance_detector_statistic"] == "shoe"
     t, a, g = still_then_walk()
     # Every default given back explicitly changes nothing.
     base = footnav.track(t, a, g)

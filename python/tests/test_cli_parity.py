@@ -15,6 +15,7 @@ CASES = [
     ("xio-gait-tracking/short_walk.csv", "paper"),
     ("openshoe/Measurement_100521_44.txt", "paper"),
     ("pyshoe-vicon/2017-11-22-11-50-42.mat", "paper"),
+    ("xio-gait-tracking/short_walk.csv", "paper-adaptive"),
     ("xio-gait-tracking/short_walk.csv", "eskf"),
 ]
 

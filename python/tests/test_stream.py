@@ -45,7 +45,7 @@ def random_chunks(n, seed):
     return sizes
 
 
-@pytest.mark.parametrize("method", ["paper", "eskf"])
+@pytest.mark.parametrize("method", ["paper", "paper-adaptive", "eskf"])
 def test_stream_equals_batch(walk, method):
     batch = footnav.track(walk.t, walk.accel, walk.gyro, walk.mag, method=method)
     tr, returned, seen = stream(walk, method, random_chunks(len(walk), 7))
@@ -58,7 +58,7 @@ def test_stream_equals_batch(walk, method):
     assert len(returned) == len(seen) == len(batch.steps) == tr.steps > 5
     assert np.array_equal(returned["t_end_s"], batch.steps["t_end_s"])
     assert [s["index"] for s in seen] == list(range(1, len(seen) + 1))
-    if method == "paper":
+    if method.startswith("paper"):
         # The paper's steps are final when emitted: the very records of the batch call.
         assert np.array_equal(returned, batch.steps)
         assert res.summary == batch.summary
