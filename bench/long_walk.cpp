@@ -8,16 +8,15 @@
 #include <map>
 
 #include "footnav/io/footnav_csv.hpp"
+#include "footnav/sim/scenarios.hpp"
 #include "footnav/sim/simulate.hpp"
 
 namespace footnav::bench {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // One lap: 24 strides of 1.35 s and a 2 s stand, about 34.4 s.
-constexpr double kLap_s = 24 * 1.35 + 2;
 
 struct TempFiles {
   std::map<double, std::string> paths;
@@ -29,14 +28,7 @@ struct TempFiles {
 }  // namespace
 
 std::vector<core::ImuSample> long_walk(double duration_s, double rate_hz) {
-  sim::WalkPlan plan;
-  plan.stand(3);
-  const int laps = std::max(1, int(std::lround((duration_s - 3) / kLap_s)));
-  for (int i = 0; i < laps; ++i) {
-    plan.straight(7, 7.4).turn(kPi / 2, 1, 0.6).straight(4, 4.4).turn(kPi / 2, 1, 0.6);
-    plan.straight(7, 7.4).turn(kPi / 2, 1, 0.6).straight(4, 4.4).turn(kPi / 2, 1, 0.6).stand(2);
-  }
-  sim::SimulationResult r = sim::simulate(plan, 1, rate_hz);
+  sim::SimulationResult r = sim::simulate(sim::rectangle_laps_plan(duration_s), 1, rate_hz);
   if (!r) return {};
   return std::move(r.simulation.samples);
 }

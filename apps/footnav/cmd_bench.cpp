@@ -33,6 +33,7 @@
 #include "footnav/io/trajectory_csv.hpp"
 #include "footnav/pipeline/rts_smoother.hpp"
 #include "footnav/pipeline/track.hpp"
+#include "footnav/sim/scenarios.hpp"
 #include "footnav/sim/simulate.hpp"
 #include "json_output.hpp"
 #include "reader_options.hpp"
@@ -44,7 +45,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kRate_hz = 400;  // Hz, the rate of the specification's one-hour file
-constexpr double kPi = 3.14159265358979323846;
 
 struct BenchArgs {
   std::string json_path;
@@ -56,17 +56,9 @@ struct BenchArgs {
   std::string keep_dir;         // keep the generated files here instead of a temporary folder
 };
 
-// Laps of an 8 x 5 m rectangle (24 strides of 1.35 s) with a 2 s stand after each.
+// The simulator's long rectangle-laps walk.
 std::vector<core::ImuSample> walk(double duration_s, double rate_hz) {
-  constexpr double kLap_s = 24 * 1.35 + 2;
-  sim::WalkPlan plan;
-  plan.stand(3);
-  const int laps = std::max(1, int(std::lround((duration_s - 3) / kLap_s)));
-  for (int i = 0; i < laps; ++i) {
-    plan.straight(7, 7.4).turn(kPi / 2, 1, 0.6).straight(4, 4.4).turn(kPi / 2, 1, 0.6);
-    plan.straight(7, 7.4).turn(kPi / 2, 1, 0.6).straight(4, 4.4).turn(kPi / 2, 1, 0.6).stand(2);
-  }
-  sim::SimulationResult r = sim::simulate(plan, 1, rate_hz);
+  sim::SimulationResult r = sim::simulate(sim::rectangle_laps_plan(duration_s), 1, rate_hz);
   return r ? std::move(r.simulation.samples) : std::vector<core::ImuSample>{};
 }
 

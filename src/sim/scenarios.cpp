@@ -1,6 +1,9 @@
 // The named walks; the geometry of paper-1..5 is laid out in the comments beside each.
 #include "footnav/sim/scenarios.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <array>
 
 namespace footnav::sim {
@@ -114,6 +117,19 @@ std::optional<WalkPlan> scenario_plan(std::string_view name, const ScenarioOptio
   }
   p.initial_heading_rad = options.initial_heading_rad;
   return p;
+}
+
+WalkPlan rectangle_laps_plan(double duration_s) {
+  constexpr double kLap_s = 24 * 1.35 + 2;
+  constexpr double kQuarter = kPi / 2;
+  WalkPlan plan;
+  plan.stand(3);
+  const int laps = std::max(1, int(std::lround((duration_s - 3) / kLap_s)));
+  for (int i = 0; i < laps; ++i) {
+    plan.straight(7, 7.4).turn(kQuarter, 1, 0.6).straight(4, 4.4).turn(kQuarter, 1, 0.6);
+    plan.straight(7, 7.4).turn(kQuarter, 1, 0.6).straight(4, 4.4).turn(kQuarter, 1, 0.6).stand(2);
+  }
+  return plan;
 }
 
 }  // namespace footnav::sim
