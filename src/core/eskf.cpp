@@ -16,18 +16,22 @@ void add_block_rows(EskfMatrix* M, int r0, const Mat3& B, int s0) {
   }
 }
 
-// Joseph-form tail shared by both updates: given A = (I - K H) P and the column A H^T,
-// P = A - (A H^T) K^T + K R K^T (here with R = noise of each of the m rows, K 15 x m).
+// The update P+ = P - K (P H^T)^T for the optimal gain K = P H^T S^-1: symmetric by
+// construction (it equals P - P H^T S^-1 H P), so only the upper triangle is computed and then
+// mirrored. Exactly the Joseph form's value for the optimal gain at a third of its cost; it
+// stays positive definite here because every update observes states the prediction keeps
+// well above rounding (docs/eskf.md, "Covariance update").
 template <int M>
-void joseph_finish(const EskfMatrix& A, const Matrix<kEskfStates, M>& AHt,
-                   const Matrix<kEskfStates, M>& K, const real (&noise)[M], EskfMatrix* P) {
+void subtract_gain_product(const Matrix<kEskfStates, M>& K, const Matrix<kEskfStates, M>& PHt,
+                           EskfMatrix* P) {
   for (int i = 0; i < kEskfStates; ++i)
-    for (int j = 0; j < kEskfStates; ++j) {
-      real s = A.a[i][j];
-      for (int k = 0; k < M; ++k) s += -AHt.a[i][k] * K.a[j][k] + K.a[i][k] * noise[k] * K.a[j][k];
-      P->a[i][j] = s;
+    for (int j = i; j < kEskfStates; ++j) {
+      real s = 0;
+      for (int k = 0; k < M; ++k) s += K.a[i][k] * PHt.a[j][k];
+      P->a[i][j] -= s;
     }
-  P->symmetrize();
+  for (int i = 1; i < kEskfStates; ++i)
+    for (int j = 0; j < i; ++j) P->a[i][j] = P->a[j][i];
 }
 
 }  // namespace
@@ -46,11 +50,30 @@ void eskf_apply_transition(const EskfTransition& tr, EskfMatrix* M) {
 }
 
 void eskf_propagate_covariance(const EskfTransition& tr, EskfMatrix* P) {
-  eskf_apply_transition(tr, P);     // F P
-  EskfMatrix t = P->transposed();   // (F P)^T = P F^T
-  eskf_apply_transition(tr, &t);    // F P F^T (symmetric)
-  *P = t;
-  P->symmetrize();
+  eskf_apply_transition(tr, P);  // M = F P, whole rows
+  // P' = M F^T as column operations on M, only where j >= i (upper triangle), then mirrored.
+  // Columns in the order p, v, theta so each reads columns not yet modified.
+  const real dt = tr.dt_s;
+  const Mat3 minus_skew_f = Mat3::skew(tr.f_w) * (-dt);
+  const Mat3 minus_r = tr.r_b_to_w * (-dt);
+  real (*a)[kEskfStates] = P->a;
+  for (int i = 0; i < kEskfP + 3; ++i)
+    for (int k = 0; k < 3; ++k) a[i][kEskfP + k] += dt * a[i][kEskfV + k];
+  for (int i = 0; i < kEskfV + 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      real s = 0;
+      for (int l = 0; l < 3; ++l)
+        s += minus_skew_f.m[k][l] * a[i][kEskfTheta + l] + minus_r.m[k][l] * a[i][kEskfBa + l];
+      a[i][kEskfV + k] += s;
+    }
+  for (int i = 0; i < kEskfTheta + 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      real s = 0;
+      for (int l = 0; l < 3; ++l) s += minus_r.m[k][l] * a[i][kEskfBg + l];
+      a[i][kEskfTheta + k] += s;
+    }
+  for (int i = 1; i < kEskfStates; ++i)
+    for (int j = 0; j < i; ++j) a[i][j] = a[j][i];
 }
 
 Eskf::Eskf(const EskfSettings& settings) : settings_(settings) { reset(Quat::identity(), Vec3{}); }
@@ -81,12 +104,13 @@ void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
   const Vec3 w_b = gyro_b - bg_;
   // Attitude: q <- q (x) Exp(w dt) (Sola Eq. 260c); the specific force is rotated with the
   // mid-interval attitude, second order in dt.
-  const Quat q_mid = (q_ * Quat::from_rotation_vector(w_b * (dt / 2))).normalized();
+  const Quat half_turn = Quat::from_rotation_vector(w_b * (dt / 2));
+  const Quat q_mid = (q_ * half_turn).normalized();
   const Vec3 f_w = q_mid.rotate(f_b);
   const Vec3 a_w = f_w + kGravity_w;
   p_w_ += v_w_ * dt + a_w * (dt * dt / 2);
   v_w_ += a_w * dt;
-  q_ = (q_ * Quat::from_rotation_vector(w_b * dt)).normalized();
+  q_ = (q_mid * half_turn).normalized();  // Exp(w dt) = Exp(w dt / 2)^2
 
   transition_ = EskfTransition{q_mid.to_matrix(), f_w, dt};
   eskf_propagate_covariance(transition_, &P_);
@@ -128,16 +152,7 @@ bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
     dx.a[i][0] = K.a[i][0] * residual.x + K.a[i][1] * residual.y + K.a[i][2] * residual.z;
   if (!dx.is_finite()) return false;
 
-  // A = (I - K H) P = P - K P[o..o+3, :]
-  EskfMatrix A = P_;
-  for (int i = 0; i < kEskfStates; ++i)
-    for (int j = 0; j < kEskfStates; ++j)
-      A.a[i][j] -= K.a[i][0] * P_.a[o][j] + K.a[i][1] * P_.a[o + 1][j] + K.a[i][2] * P_.a[o + 2][j];
-  Matrix<kEskfStates, 3> AHt;
-  for (int i = 0; i < kEskfStates; ++i)
-    for (int k = 0; k < 3; ++k) AHt.a[i][k] = A.a[i][o + k];
-  const real noise[3] = {noise_var.x, noise_var.y, noise_var.z};
-  joseph_finish<3>(A, AHt, K, noise, &P_);
+  subtract_gain_product<3>(K, PHt, &P_);
   inject(dx);
   return true;
 }
@@ -157,17 +172,22 @@ bool Eskf::update_scalar(const EskfVector& h, real residual, real noise_var) {
     K.a[i][0] = Ph.a[i][0] / S;
     dx.a[i][0] = K.a[i][0] * residual;
   }
-  EskfMatrix A = P_;  // P - K (h P), with h P = (P h^T)^T
-  for (int i = 0; i < kEskfStates; ++i)
-    for (int j = 0; j < kEskfStates; ++j) A.a[i][j] -= K.a[i][0] * Ph.a[j][0];
-  EskfVector AHt;
+  subtract_gain_product<1>(K, Ph, &P_);
+  inject(dx);
+  return true;
+}
+
+bool Eskf::update_state(int index, real residual, real noise_var) {
+  EskfVector Ph;  // P h^T: the column at index
+  for (int i = 0; i < kEskfStates; ++i) Ph.a[i][0] = P_.a[i][index];
+  const real S = Ph.a[index][0] + noise_var;
+  if (!(S > real(0)) || !std::isfinite(S)) return false;
+  EskfVector K, dx;
   for (int i = 0; i < kEskfStates; ++i) {
-    real s = 0;
-    for (int j = 0; j < kEskfStates; ++j) s += A.a[i][j] * h.a[j][0];
-    AHt.a[i][0] = s;
+    K.a[i][0] = Ph.a[i][0] / S;
+    dx.a[i][0] = K.a[i][0] * residual;
   }
-  const real noise[1] = {noise_var};
-  joseph_finish<1>(A, AHt, K, noise, &P_);
+  subtract_gain_product<1>(K, Ph, &P_);
   inject(dx);
   return true;
 }

@@ -96,10 +96,8 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
       level_active_ = level_ref_valid_ && std::fabs(filter_.p_w().z - level_ref_z_m_) < st.level_step_max_m;
     }
     if (level_active_) {
-      EskfVector h;
-      h.a[kEskfP + 2][0] = 1;
       const real vz = st.level_height_std_m * st.level_height_std_m * scale;
-      if (filter_.update_scalar(h, level_ref_z_m_ - filter_.p_w().z, vz)) {
+      if (filter_.update_state(kEskfP + 2, level_ref_z_m_ - filter_.p_w().z, vz)) {
         if (first_stance_sample) ++diag_.level_aids;
       } else {
         ++faults_.rejected_updates;

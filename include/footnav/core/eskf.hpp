@@ -12,8 +12,9 @@
 // applied on every stance sample is scaled the same way (variance * dt_ref / dt), so a second of
 // stance carries the same information at 100 Hz as at 400 Hz.
 //
-// Covariance: propagated exploiting the block structure of F (about 400 multiplications
-// instead of 2 x 15^3), updated in Joseph form, and symmetrised after every step.
+// Covariance: propagated exploiting the block structure of F (about 650 multiply-adds instead
+// of 2 x 15^3, the second product on the upper triangle only), updated as P - K (P H^T)^T on
+// the upper triangle and mirrored: exactly symmetric after every step.
 #pragma once
 
 #include <cstdint>
@@ -62,11 +63,15 @@ class Eskf {
 
   /// Direct observation of the 3 states at `offset` (kEskfV for zero velocity, kEskfBg for
   /// zero angular rate: the gyro then reads its bias): residual = z - h(x), noise variance per
-  /// axis. Joseph form. Returns false (state untouched) if the innovation is singular.
+  /// axis. Returns false (state untouched) if the innovation is singular.
   bool update_block(int offset, const Vec3& residual, const Vec3& noise_var);
 
-  /// A scalar measurement with Jacobian h (1 x 15). Joseph form.
+  /// A scalar measurement with Jacobian h (1 x 15).
   bool update_scalar(const EskfVector& h, real residual, real noise_var);
+
+  /// A direct observation of one state (h = the unit row at `index`, e.g. kEskfP + 2 for
+  /// height): update_scalar without the product P h^T.
+  bool update_state(int index, real residual, real noise_var);
 
   const Vec3& p_w() const { return p_w_; }
   const Vec3& v_w() const { return v_w_; }

@@ -27,8 +27,16 @@ struct Quat {
 
   /// Rotation of angle |r| about r/|r| (the exponential map of a rotation vector).
   static Quat from_rotation_vector(const Vec3& r) {
-    const real angle = r.norm();
-    if (angle < real(1e-9)) return Quat{1, r.x / 2, r.y / 2, r.z / 2}.normalized();
+    const real a2 = r.squared_norm();
+    // Per-sample increments are small (|r| < 0.05 rad up to 20 rad/s at 400 Hz): there the
+    // Taylor series of cos(a/2) and sin(a/2)/a to a^6 is exact to rounding in double (the next
+    // terms are below 1e-17) and costs no sqrt, sin or cos.
+    if (a2 < real(2.5e-3)) {
+      const real c = 1 - a2 * (real(1) / 8 - a2 * (real(1) / 384 - a2 * (real(1) / 46080)));
+      const real s = real(0.5) - a2 * (real(1) / 48 - a2 * (real(1) / 3840 - a2 * (real(1) / 645120)));
+      return {c, r.x * s, r.y * s, r.z * s};
+    }
+    const real angle = std::sqrt(a2);
     const real s = std::sin(angle / 2) / angle;
     return {std::cos(angle / 2), r.x * s, r.y * s, r.z * s};
   }
