@@ -23,7 +23,11 @@ bool GaitDetector::update(const Vec3& accel_w, const Vec3& gyro_b, real dt_s) {
     diag_.gyro_sq_filtered = w2;
     primed_ = true;
   } else {
-    const real alpha = 1 - std::exp(-2 * kPi * settings_.lowpass_cutoff_hz * dt_s);
+    if (dt_s != alpha_dt_s_) {
+      alpha_ = 1 - std::exp(-2 * kPi * settings_.lowpass_cutoff_hz * dt_s);
+      alpha_dt_s_ = dt_s;
+    }
+    const real alpha = alpha_;
     diag_.accel_sq_filtered += alpha * (a2 - diag_.accel_sq_filtered);
     diag_.gyro_sq_filtered += alpha * (w2 - diag_.gyro_sq_filtered);
   }

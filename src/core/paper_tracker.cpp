@@ -32,6 +32,9 @@ void PaperTracker::reset() {
   init_count_ = init_mag_count_ = 0;
   init_still_s_ = init_elapsed_s_ = 0;
   mag_ref_norm_uT_ = mag_ref_dip_rad_ = 0;
+  mag_ref_dip_cos_ = 1;
+  mag_ref_dip_sin_ = 0;
+  mag_dip_tolerance_cos_ = std::cos(settings_.mag_dip_tolerance_rad);
   mag_ref_valid_ = false;
   have_time_ = false;
   last_t_s_ = 0;
@@ -52,8 +55,7 @@ Quat PaperTracker::navigation_attitude() const {
   // The fused heading replaces the AHRS yaw: q_nav = Rz(h - y) * q.
   if (!settings_.use_magnetometer) return ahrs_.attitude();
   const real d = wrap_angle(diag_.fused_heading_rad - diag_.gyro_heading_rad);
-  const Quat rz{std::cos(d / 2), 0, 0, std::sin(d / 2)};
-  return (rz * ahrs_.attitude()).normalized();
+  return (Quat::from_rotation_vector(Vec3{0, 0, d}) * ahrs_.attitude()).normalized();
 }
 
 bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
@@ -99,6 +101,8 @@ bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
     e.yaw = compass_heading(mag, e.roll, e.pitch);
     mag_ref_norm_uT_ = mag.norm();
     mag_ref_dip_rad_ = magnetic_dip(mag, e.roll, e.pitch);
+    mag_ref_dip_cos_ = std::cos(mag_ref_dip_rad_);
+    mag_ref_dip_sin_ = std::sin(mag_ref_dip_rad_);
     mag_ref_valid_ = mag_ref_norm_uT_ > 0;
   } else if (mag_ok) {
     e.yaw = compass_heading(settings_.mag_calibration.apply(s.mag_b), e.roll, e.pitch);
@@ -112,14 +116,21 @@ bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   return true;
 }
 
-bool PaperTracker::compass_disturbed(const Vec3& mag_cal, const Euler& attitude) {
+bool PaperTracker::compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w) {
   if (!mag_ref_valid_) return false;
   bool disturbed = false;
+  const real norm = mag_cal.norm();
   if (settings_.mag_norm_tolerance > 0)
-    disturbed |= std::fabs(mag_cal.norm() - mag_ref_norm_uT_) > settings_.mag_norm_tolerance * mag_ref_norm_uT_;
-  if (settings_.mag_dip_tolerance_rad > 0)
-    disturbed |= std::fabs(magnetic_dip(mag_cal, attitude.roll, attitude.pitch) - mag_ref_dip_rad_) >
-                 settings_.mag_dip_tolerance_rad;
+    disturbed |= std::fabs(norm - mag_ref_norm_uT_) > settings_.mag_norm_tolerance * mag_ref_norm_uT_;
+  if (settings_.mag_dip_tolerance_rad > 0 && !disturbed) {
+    // |dip - dip_ref| > tolerance as cos(dip - dip_ref) < cos(tolerance), with the dip's cosine
+    // and sine read off the world-frame field (cos = horizontal / norm, sin = -z / norm): the
+    // dip of magnetic_dip() without its trigonometry.
+    const Vec3 m_w = q_b_to_w.rotate(mag_cal);
+    const real horizontal = std::sqrt(m_w.x * m_w.x + m_w.y * m_w.y);
+    const real cos_diff = horizontal * mag_ref_dip_cos_ - m_w.z * mag_ref_dip_sin_;
+    disturbed |= !(norm > 0) || cos_diff < mag_dip_tolerance_cos_ * norm;
+  }
   if (disturbed) ++diag_.compass_disturbed;
   return disturbed;
 }
@@ -265,26 +276,28 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
 
   // Attitude: time-shared fusion, the accelerometer only while the foot was still.
   ahrs_.update(s.gyro_b, s.accel_b, dt, in_stance() && dt > 0);
-  const Euler e = ahrs_.attitude().to_euler();
-  diag_.gyro_heading_rad = e.yaw;
+  const Quat& q_ahrs = ahrs_.attitude();
+  const real yaw = q_ahrs.yaw();  // y of Eq. (7)
+  diag_.gyro_heading_rad = yaw;
   if (settings_.use_magnetometer) {
     const Vec3 m = settings_.mag_calibration.apply(s.mag_b);  // Eq. (1, 2)
-    if (s.has_mag) diag_.compass_heading_rad = compass_heading(m, e.roll, e.pitch);  // Eq. (3, 4)
-    if (s.has_mag && !compass_disturbed(m, e)) {
-      diag_.fused_heading_rad = heading_.update(e.yaw, diag_.compass_heading_rad, dt);  // Eq. (7, 8)
+    if (s.has_mag) diag_.compass_heading_rad = compass_heading(m, q_ahrs, yaw);  // Eq. (3, 4)
+    if (s.has_mag && !compass_disturbed(m, q_ahrs)) {
+      diag_.fused_heading_rad = heading_.update(yaw, diag_.compass_heading_rad, dt);  // Eq. (7, 8)
     } else {
-      diag_.fused_heading_rad = heading_.update_gyro_only(e.yaw);
+      diag_.fused_heading_rad = heading_.update_gyro_only(yaw);
     }
     diag_.heading = heading_.diagnostics();
     if (heading_.timed_fusion_due()) {
       // Timed fusion: q <- p, the quaternion of the fused Euler angles (Eq. 6).
+      const Euler e = q_ahrs.to_euler();
       ahrs_.set_attitude(Quat::from_euler(Euler{e.roll, e.pitch, diag_.fused_heading_rad}));
       heading_.timed_fusion_done();
       diag_.gyro_heading_rad = diag_.fused_heading_rad;
       ++diag_.timed_fusions;
     }
   } else {
-    diag_.fused_heading_rad = e.yaw;
+    diag_.fused_heading_rad = yaw;
   }
   const Quat q_nav = navigation_attitude();
   const Vec3 accel_w = q_nav.rotate(s.accel_b);

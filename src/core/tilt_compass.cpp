@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "footnav/core/conventions.hpp"
+
 namespace footnav::core {
 
 Euler tilt_from_gravity(const Vec3& a) {
@@ -25,6 +27,11 @@ Vec3 level_magnetic_field(const Vec3& m, real roll, real pitch) {
 real compass_heading(const Vec3& mag_b, real roll, real pitch) {
   const Vec3 h = level_magnetic_field(mag_b, roll, pitch);
   return std::atan2(h.x, h.y);
+}
+
+real compass_heading(const Vec3& mag_b, const Quat& q_b_to_w, real yaw) {
+  const Vec3 m_w = q_b_to_w.rotate(mag_b);
+  return wrap_angle(std::atan2(m_w.x, m_w.y) + yaw);
 }
 
 real compass_heading_from_gravity(const Vec3& accel_b, const Vec3& mag_b) {

@@ -65,6 +65,8 @@ class GaitDetector {
   bool primed_ = false;
   bool stance_ = true;
   real candidate_s_ = 0;  ///< s the raw decision has disagreed with stance_
+  real alpha_dt_s_ = -1;  ///< s: the interval alpha_ was computed for
+  real alpha_ = 0;        ///< low-pass coefficient of that interval (dt repeats: no exp)
   uint32_t c1_segments_ = 0, c2_segments_ = 0, c_segments_ = 0;
 };
 

@@ -107,7 +107,7 @@ class PaperTracker {
  private:
   bool initialise_from_stillness(const ImuSample& s, real dt_s);
   Quat navigation_attitude() const;
-  bool compass_disturbed(const Vec3& mag_cal, const Euler& attitude);
+  bool compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w);
   StepEvent finish_step(double t_s, StepCorrection* correction);
   bool in_stance() const { return settings_.adaptive_stance ? zv_.stance() : gait_.stance(); }
 
@@ -129,6 +129,8 @@ class PaperTracker {
   real init_elapsed_s_ = 0;
   real mag_ref_norm_uT_ = 0;   ///< field strength at start-up (calibrated)
   real mag_ref_dip_rad_ = 0;   ///< dip at start-up
+  real mag_ref_dip_cos_ = 1, mag_ref_dip_sin_ = 0;  ///< of mag_ref_dip_rad_
+  real mag_dip_tolerance_cos_ = 1;  ///< cos(settings_.mag_dip_tolerance_rad)
   bool mag_ref_valid_ = false;
 
   bool have_time_ = false;

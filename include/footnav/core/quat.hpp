@@ -95,6 +95,9 @@ struct Quat {
     return {std::atan2(r.m[2][1], r.m[2][2]), std::asin(s), std::atan2(r.m[1][0], r.m[0][0])};
   }
 
+  /// The yaw of to_euler() alone (one atan2 instead of two and an asin).
+  real yaw() const { return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)); }
+
   bool is_finite() const {
     return std::isfinite(w) && std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
   }

@@ -19,6 +19,11 @@ Vec3 level_magnetic_field(const Vec3& mag_b, real roll, real pitch);
 /// Compass yaw (rad, ENU) from a calibrated field and the roll and pitch of the body.
 real compass_heading(const Vec3& mag_b, real roll, real pitch);
 
+/// Eq. (3, 4) from the attitude quaternion whose Z-Y-X yaw is `yaw`: R = Rz(yaw) M21^T, so
+/// the level field H = M21 m = Rz(-yaw) (R m) and atan2(H_x, H_y) = atan2((R m)_x, (R m)_y) + yaw.
+/// The same heading as compass_heading(m, roll, pitch) with one atan2 and no sin or cos.
+real compass_heading(const Vec3& mag_b, const Quat& q_b_to_w, real yaw);
+
 /// Compass yaw with roll and pitch from gravity (the paper's static case).
 real compass_heading_from_gravity(const Vec3& accel_b, const Vec3& mag_b);
 
