@@ -61,4 +61,12 @@ if(FOOTNAV_BUILD_TESTS)
   set_tests_properties(python_pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};FOOTNAV_DATA_DEFAULT=${_footnav_data};FOOTNAV_BIN_BUILT=$<TARGET_FILE:footnav>;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 300)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    # An instrumented module in an uninstrumented interpreter: the ASan runtime must be loaded
+    # first. Python's own allocations are not ours to report, so leak checking is off here.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE _asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set_property(TEST python_pytest APPEND PROPERTY ENVIRONMENT
+                 "LD_PRELOAD=${_asan_runtime};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
 endif()

@@ -70,7 +70,7 @@ TEST(StreamPty, StepsArriveWithinOneStepAndGarbageIsSurvived) {
     const long long t_us = std::stoll(jumped.substr(0, comma)) + 30000000LL;
     jumped = std::to_string(t_us) + jumped.substr(comma);
   }
-  const std::string garbage = std::string("\x00\x01\xfe\xffnoise\n", 12) + std::string(600, '7') +
+  const std::string garbage = std::string("\x00\x01\xfe\xffnoise\n", 10) + std::string(600, '7') +
                               "\nhello,world\n" + jumped + "\n" +
                               walk.lines[g].substr(0, walk.lines[g].size() / 2);  // cut off
 
@@ -190,7 +190,12 @@ TEST(StreamStdin, EndOfInputGivesSummaryAndMemoryStaysFlat) {
   const long rss1 = one["max_rss_kb"].get<long>(), rss20 = many["max_rss_kb"].get<long>();
   std::printf("max RSS: %ld kB for %zu samples, %ld kB for %zu samples\n", rss1,
               walk.lines.size(), rss20, 20 * walk.lines.size());
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer keeps freed memory in quarantine, so its RSS says nothing about growth.
+  std::printf("memory bound not checked under AddressSanitizer\n");
+#else
   EXPECT_LT(rss20 - rss1, 1024) << "memory grew with the stream";
+#endif
 }
 
 TEST(StreamCli, RefusesNoInputAndBadBaud) {
