@@ -63,10 +63,13 @@ if(FOOTNAV_BUILD_TESTS)
     TIMEOUT 300)
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
     # An instrumented module in an uninstrumented interpreter: the ASan runtime must be loaded
-    # first. Python's own allocations are not ours to report, so leak checking is off here.
+    # first, and libstdc++ with it (else its exception interceptor finds no __cxa_throw).
+    # Python's own allocations are not ours to report, so leak checking is off here.
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                     OUTPUT_VARIABLE _asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE _cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
     set_property(TEST python_pytest APPEND PROPERTY ENVIRONMENT
-                 "LD_PRELOAD=${_asan_runtime};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+                 "LD_PRELOAD=${_asan_runtime}:${_cxx_runtime};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
 endif()
