@@ -1,6 +1,7 @@
 # footnav::pipeline: whole-recording runs of the core trackers on the host.
 add_library(footnav_pipeline
   rts_smoother.cpp
+  stream_track.cpp
   track.cpp
 )
 add_library(footnav::pipeline ALIAS footnav_pipeline)

@@ -28,6 +28,8 @@ class RtsSmoother {
   /// Records the filter's state after a sample it integrated (predict + its updates).
   void push(const core::Eskf& filter);
   std::size_t size() const { return records_.size(); }
+  /// Bytes the records hold.
+  std::size_t bytes() const { return records_.capacity() * sizeof(Record); }
   /// The smoothed states, one per push(), in order. Samples whose covariance is not
   /// positive definite keep the filtered state (counted in failures()).
   std::vector<SmoothedState> smooth();
