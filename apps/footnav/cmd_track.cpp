@@ -2,10 +2,13 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "footnav/io/trajectory_csv.hpp"
+#include "footnav/pipeline/stream_track.hpp"
 #include "footnav/pipeline/track.hpp"
+#include "footnav/io/read_recording.hpp"
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/report/plots.hpp"
 #include "json_output.hpp"
@@ -29,31 +32,78 @@ struct TrackArgs {
   io::ReadOptions read;
 };
 
+/// Writes what the tracker emits straight into the output files as it comes; keeps the whole
+/// result only when asked (the plot needs it).
+class OutputSink : public pipeline::TrackSink {
+ public:
+  std::optional<io::TrajectoryCsvWriter> trajectory;
+  std::optional<io::StepsCsvWriter> steps;
+  pipeline::TrackResult* keep = nullptr;
+
+  void pose(uint64_t, const core::Pose& p) override {
+    if (trajectory) trajectory->add(p);
+    if (keep != nullptr) keep->poses.push_back(p);
+  }
+  void step(const core::StepEvent& s) override {
+    if (steps) steps->add(s);
+    if (keep != nullptr) keep->steps.push_back(s);
+  }
+};
+
 int run_track(const TrackArgs& a) {
-  auto rec = io::read_recording(a.input, a.read);
+  pipeline::TrackOptions options;
+  if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options)) return 1;
+  options.smooth = a.smooth;
+
+  // The recording is streamed through the tracker into the outputs: memory does not grow with
+  // its length (docs/performance.md). Each output is written to a temporary file and renamed
+  // into place at the end, so a failure anywhere leaves the old files as they were.
+  OutputSink sink;
+  pipeline::TrackResult kept;  // for --plot only
+  if (!a.plot_path.empty()) sink.keep = &kept;
+  if (!a.trajectory_path.empty()) {
+    auto w = io::TrajectoryCsvWriter::open(a.trajectory_path);
+    if (!w) {
+      print_error(w.error().to_string());
+      return 1;
+    }
+    sink.trajectory.emplace(std::move(w.value()));
+  }
+  if (!a.steps_path.empty()) {
+    auto w = io::StepsCsvWriter::open(a.steps_path);
+    if (!w) {
+      print_error(w.error().to_string());
+      return 1;
+    }
+    sink.steps.emplace(std::move(w.value()));
+  }
+  pipeline::StreamTracker tracker(options, &sink);
+  if (!tracker.error().empty()) {
+    print_error(tracker.error());
+    return 1;
+  }
+  auto rec = io::stream_recording(a.input, a.read, [&tracker](const core::ImuSample* s, size_t n) {
+    for (size_t i = 0; i < n; ++i) tracker.push(s[i]);
+  });
   if (!rec.ok()) {
     print_error(rec.error().to_string());
     return 1;
   }
-  pipeline::TrackOptions options;
-  if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options)) return 1;
-  options.smooth = a.smooth;
-  const pipeline::TrackResult result = pipeline::track(rec.value().samples, options);
-  if (!result.error.empty()) {
-    print_error(result.error);
-    return 1;
-  }
-  const nlohmann::json summary = summary_json(result.summary, &rec.value().stats);
+  tracker.finish();
+  const pipeline::Summary& summary_figures = tracker.summary();
+  const uint64_t smoother_bytes = tracker.smoother_bytes();
+  nlohmann::json summary = summary_json(summary_figures, &rec.value().stats);
+  if (smoother_bytes > 0) summary["smoother_bytes"] = smoother_bytes;
 
   // Outputs: each all or nothing.
-  if (!a.trajectory_path.empty()) {
-    if (auto st = io::write_trajectory_csv(a.trajectory_path, result.poses); !st.ok()) {
+  if (sink.trajectory) {
+    if (auto st = sink.trajectory->commit(); !st.ok()) {
       print_error(st.error().to_string());
       return 1;
     }
   }
-  if (!a.steps_path.empty()) {
-    if (auto st = io::write_steps_csv(a.steps_path, result.steps); !st.ok()) {
+  if (sink.steps) {
+    if (auto st = sink.steps->commit(); !st.ok()) {
       print_error(st.error().to_string());
       return 1;
     }
@@ -70,12 +120,13 @@ int run_track(const TrackArgs& a) {
     }
   }
   if (!a.plot_path.empty()) {
+    kept.summary = summary_figures;
     auto w = io::AtomicFileWriter::open(a.plot_path);
     if (!w) {
       print_error(w.error().to_string());
       return 1;
     }
-    w.value().write(report::track_plot_document(result, a.input));
+    w.value().write(report::track_plot_document(kept, a.input));
     if (auto st = w.value().commit(); !st.ok()) {
       print_error(st.error().to_string());
       return 1;
@@ -83,7 +134,7 @@ int run_track(const TrackArgs& a) {
   }
   for (const std::string& w : rec.value().stats.warnings) print_error("warning: " + w);
   if (!a.quiet) {
-    const auto& s = result.summary;
+    const auto& s = summary_figures;
     fmt::print("{}: {} samples, {:.1f} s, format {}, method {}\n", a.input, s.samples, s.duration_s,
                rec.value().format, a.method);
     fmt::print("steps {}  distance {:.2f} m  final position [{:.3f}, {:.3f}, {:.3f}] m\n", s.steps,
@@ -91,6 +142,8 @@ int run_track(const TrackArgs& a) {
     fmt::print("return error 2D {:.3f} m  3D {:.3f} m", s.return_error_2d_m, s.return_error_3d_m);
     if (s.distance_2d_m > 0) fmt::print("  ({:.2f} % of the distance)", 100 * s.return_error_2d_m / s.distance_2d_m);
     fmt::print("\n");
+    if (smoother_bytes > 0)
+      fmt::print("smoother: held {:.1f} MB for the whole walk\n", double(smoother_bytes) / 1e6);
     const auto& f = s.faults;
     if (f.nonfinite_samples + f.nonfinite_mag + f.repeated_timestamps + f.backward_timestamps + f.gaps > 0)
       fmt::print("bridged: {} non-finite samples, {} non-finite magnetometer, {} repeated and {} backward timestamps, {} gaps\n",

@@ -20,13 +20,15 @@ constexpr std::string_view kHeaderHint =
 
 }  // namespace
 
-Result<Recording> read_footnav_csv(const std::string& path) {
-  auto file = detail::read_whole_file(path);
+Result<Recording> read_footnav_csv(const std::string& path) { return read_footnav_csv(path, nullptr); }
+
+Result<Recording> read_footnav_csv(const std::string& path, const SampleChunkFn* stream) {
+  auto file = detail::read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
   if (auto e = detail::check_text(path, data, kHeaderHint)) return *e;
 
-  detail::RecordingBuilder builder(path, "footnav-csv");
+  detail::RecordingBuilder builder(path, "footnav-csv", stream, &file.value());
   detail::LineReader lines(data);
   detail::Line line;
   size_t header_line = 0;

@@ -15,9 +15,9 @@ namespace {
 constexpr double kGaitmapRate_hz = 204.8;
 }
 
-Result<Recording> read_gaitmap_csv(const std::string& path, const std::string& sensor_in) {
+Result<Recording> read_gaitmap_csv(const std::string& path, const std::string& sensor_in, const SampleChunkFn* stream) {
   const std::string sensor = sensor_in.empty() ? "left_sensor" : sensor_in;
-  auto file = read_whole_file(path);
+  auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
   constexpr const char* hint = "two header rows 'sensor,left_sensor,...' and 'axis,acc_x,...'";
@@ -68,7 +68,7 @@ Result<Recording> read_gaitmap_csv(const std::string& path, const std::string& s
   bool sample_numbers = idx.size() >= 2;
   for (size_t i = 0; i < idx.size(); ++i)
     if (idx[i] != std::floor(idx[i]) || (i > 0 && idx[i] - idx[i - 1] != 1)) sample_numbers = false;
-  RecordingBuilder b(path, "gaitmap-csv");
+  RecordingBuilder b(path, "gaitmap-csv", stream, &file.value());
   if (sample_numbers) {
     spec.time.scale = 1 / kGaitmapRate_hz;
     b.set_nominal_rate(kGaitmapRate_hz);

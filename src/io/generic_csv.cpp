@@ -10,7 +10,7 @@
 
 namespace footnav::io::detail {
 
-Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o) {
+Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o, const SampleChunkFn* stream) {
   const std::string& where = path;  // option errors name the file they were given for
   if (o.columns.empty())
     return IoError{where, 0, 0, "generic-csv option columns is empty, expected e.g. 't=0,ax=1,ay=2,az=3,gx=4,gy=5,gz=6'"};
@@ -64,7 +64,7 @@ Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o
     spec.rate_hz = o.rate_hz;
   }
 
-  auto file = read_whole_file(path);
+  auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
   if (auto e = check_text(path, data, "a table of numbers")) return *e;
@@ -92,7 +92,7 @@ Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o
     break;
   }
   spec.hash_comments = true;
-  RecordingBuilder b(path, "generic-csv");
+  RecordingBuilder b(path, "generic-csv", stream, &file.value());
   if (o.rate_hz > 0) b.set_nominal_rate(o.rate_hz);
   return read_table(data, header_lines, spec, b);
 }

@@ -14,8 +14,8 @@
 
 namespace footnav::io::detail {
 
-Result<Recording> read_microstrain_csv(const std::string& path) {
-  auto file = read_whole_file(path);
+Result<Recording> read_microstrain_csv(const std::string& path, const SampleChunkFn* stream) {
+  auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
   constexpr const char* hint = "a SensorConnect header 'Time,<id>:scaledAccelX,...'";
@@ -97,7 +97,7 @@ Result<Recording> read_microstrain_csv(const std::string& path) {
       spec.time.scale = 1e-9;
     break;
   }
-  RecordingBuilder b(path, "microstrain-csv");
+  RecordingBuilder b(path, "microstrain-csv", stream, &file.value());
   return read_table(data, header_line, spec, b);
 }
 

@@ -11,8 +11,8 @@
 
 namespace footnav::io::detail {
 
-Result<Recording> read_openshoe_txt(const std::string& path) {
-  auto file = read_whole_file(path);
+Result<Recording> read_openshoe_txt(const std::string& path, const SampleChunkFn* stream) {
+  auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
   if (auto e = check_text(path, data, "OpenShoe rows tagged 0xcb with 17 fields")) return *e;
@@ -28,9 +28,9 @@ Result<Recording> read_openshoe_txt(const std::string& path) {
     spec.gyro[k] = {4 + k, 1, -1};
     spec.mag[k] = {14 + k, core::kGaussToMicrotesla, -1};
   }
-  RecordingBuilder b(path, "openshoe-txt");
+  RecordingBuilder b(path, "openshoe-txt", stream, &file.value());
   auto r = read_table(data, 0, spec, b);
-  if (r.ok() && r.value().samples.empty())
+  if (r.ok() && b.size() == 0)
     return IoError{path, 0, 0, "no rows tagged 0xcb, expected OpenShoe data rows"};
   return r;
 }

@@ -34,9 +34,9 @@ Result<std::unique_ptr<matvar_t, VarFree>> read_double_matrix(const std::string&
 
 }  // namespace
 
-Result<Recording> read_pyshoe_mat(const std::string& path) {
+Result<Recording> read_pyshoe_mat(const std::string& path, const SampleChunkFn* stream) {
   // libmatio gives no reason on failure: check the plain cases first for a useful message.
-  auto file = read_whole_file(path);
+  auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view head = file.value().view().substr(0, 128);
   if (head.empty()) return IoError{path, 0, 0, "empty file, expected a MATLAB v5 .mat file"};
@@ -62,7 +62,7 @@ Result<Recording> read_pyshoe_mat(const std::string& path) {
                                    " values, expected one per imu row (" + std::to_string(n) + ")"};
   const double* d = static_cast<const double*>(I->data);  // column-major
   const double* t = static_cast<const double*>(T->data);
-  RecordingBuilder b(path, "pyshoe-mat");
+  RecordingBuilder b(path, "pyshoe-mat", stream, &file.value());
   b.reserve(n);
   size_t nan = 0;
   for (size_t i = 0; i < n; ++i) {
@@ -77,6 +77,7 @@ Result<Recording> read_pyshoe_mat(const std::string& path) {
     }
     // "line" is the row of imu here; column 0: the error is about ts.
     if (auto e = b.add(s, i + 1, 0)) return *e;
+    b.maybe_flush(nullptr);
   }
   b.count_nan(nan);
   return b.finish();

@@ -258,14 +258,16 @@ std::string raw_counts_metadata_line(const RawCountsConfig& config, double nomin
   return std::string(buf, size_t(len));
 }
 
-Result<Recording> read_raw_counts_csv(const std::string& path) {
-  auto file = detail::read_whole_file(path);
+Result<Recording> read_raw_counts_csv(const std::string& path) { return read_raw_counts_csv(path, nullptr); }
+
+Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunkFn* stream) {
+  auto file = detail::read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
   constexpr std::string_view hint = "lines of raw counts under the header 't_us,accel_x,...'";
   if (auto e = detail::check_text(path, data, hint)) return *e;
 
-  detail::RecordingBuilder builder(path, "raw-counts-csv");
+  detail::RecordingBuilder builder(path, "raw-counts-csv", stream, &file.value());
   RawCountsParser parser;
   detail::LineReader lines(data);
   detail::Line line;
@@ -277,6 +279,7 @@ Result<Recording> read_raw_counts_csv(const std::string& path) {
     switch (parser.parse(line.text, &s, &reason, &column)) {
       case RawLineKind::sample:
         if (auto e = builder.add(s, line.number, 1)) return *e;
+        builder.maybe_flush(line.text.data());
         any_mag_column = any_mag_column || parser.has_mag_columns();
         break;
       case RawLineKind::bad:

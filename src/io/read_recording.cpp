@@ -15,7 +15,8 @@ std::vector<std::string> format_names() {
 }
 
 Result<std::string> detect_format(const std::string& path) {
-  auto file = detail::read_whole_file(path);
+  // Mapped without paging it all in: only the start (and the end, for a blank file) is read.
+  auto file = detail::read_whole_file(path, detail::FileAccess::kStreamed);
   if (!file) return file.error();
   const std::string_view all = file.value().view();
   if (detail::is_blank(all)) return IoError{path, 0, 0, "empty file, cannot recognise a format"};
@@ -51,7 +52,9 @@ Result<std::string> detect_format(const std::string& path) {
                      "): give the format, or generic-csv with columns"};
 }
 
-Result<Recording> read_recording(const std::string& path, const ReadOptions& options) {
+namespace {
+
+Result<Recording> dispatch(const std::string& path, const ReadOptions& options, const SampleChunkFn* stream) {
   std::string format = options.format.empty() ? "auto" : options.format;
   if (format == "auto") {
     if (!options.columns.empty()) {
@@ -62,19 +65,30 @@ Result<Recording> read_recording(const std::string& path, const ReadOptions& opt
       format = f.value();
     }
   }
-  if (format == "footnav-csv") return read_footnav_csv(path);
-  if (format == "xio-ngimu-csv") return detail::read_xio_ngimu_csv(path);
-  if (format == "ximu-csv") return detail::read_ximu_csv(path);
-  if (format == "pyshoe-mat") return detail::read_pyshoe_mat(path);
-  if (format == "microstrain-csv") return detail::read_microstrain_csv(path);
-  if (format == "openshoe-txt") return detail::read_openshoe_txt(path);
-  if (format == "gaitmap-csv") return detail::read_gaitmap_csv(path, options.sensor);
-  if (format == "xsens-txt") return detail::read_xsens_txt(path);
-  if (format == "raw-counts-csv") return read_raw_counts_csv(path);
-  if (format == "generic-csv") return detail::read_generic_csv(path, options);
+  if (format == "footnav-csv") return read_footnav_csv(path, stream);
+  if (format == "xio-ngimu-csv") return detail::read_xio_ngimu_csv(path, stream);
+  if (format == "ximu-csv") return detail::read_ximu_csv(path, stream);
+  if (format == "pyshoe-mat") return detail::read_pyshoe_mat(path, stream);
+  if (format == "microstrain-csv") return detail::read_microstrain_csv(path, stream);
+  if (format == "openshoe-txt") return detail::read_openshoe_txt(path, stream);
+  if (format == "gaitmap-csv") return detail::read_gaitmap_csv(path, options.sensor, stream);
+  if (format == "xsens-txt") return detail::read_xsens_txt(path, stream);
+  if (format == "raw-counts-csv") return read_raw_counts_csv(path, stream);
+  if (format == "generic-csv") return detail::read_generic_csv(path, options, stream);
   std::string names;
   for (const auto& n : format_names()) names += (names.empty() ? "" : ", ") + n;
   return IoError{path, 0, 0, "unknown format '" + format + "', expected auto or one of " + names};
+}
+
+}  // namespace
+
+Result<Recording> read_recording(const std::string& path, const ReadOptions& options) {
+  return dispatch(path, options, nullptr);
+}
+
+Result<Recording> stream_recording(const std::string& path, const ReadOptions& options,
+                                   const SampleChunkFn& on_samples) {
+  return dispatch(path, options, &on_samples);
 }
 
 }  // namespace footnav::io

@@ -7,13 +7,15 @@
 
 namespace footnav::io::detail {
 
-RecordingBuilder::RecordingBuilder(std::string path, std::string format) : path_(std::move(path)) {
+RecordingBuilder::RecordingBuilder(std::string path, std::string format,
+                                   const SampleChunkFn* stream, const FileData* source)
+    : path_(std::move(path)), stream_(stream), source_(source) {
   rec_.format = std::move(format);
 }
 
 std::optional<IoError> RecordingBuilder::add(const core::ImuSample& s, size_t line, size_t column) {
-  if (!rec_.samples.empty()) {
-    const double prev = rec_.samples.back().t_s;
+  if (count_ > 0) {
+    const double prev = last_t_s_;
     if (s.t_s < prev) {
       char buf[128];
       std::snprintf(buf, sizeof buf,
@@ -21,7 +23,15 @@ std::optional<IoError> RecordingBuilder::add(const core::ImuSample& s, size_t li
                     s.t_s, prev);
       return IoError{path_, line, column, buf};
     }
-    if (s.t_s == prev) ++rec_.stats.repeated_timestamps;
+    const double dt = s.t_s - prev;
+    if (dt == 0) ++rec_.stats.repeated_timestamps;
+    rec_.stats.max_dt_s = std::max(rec_.stats.max_dt_s, dt);
+    if (rate_decided_) {
+      if (gap_limit_s_ > 0 && dt > gap_limit_s_) ++rec_.stats.gaps;
+    } else if (dt > 0) {
+      early_dt_.push_back(dt);
+      if (early_dt_.size() >= kRateIntervals) decide_rate();
+    }
   }
   if (accel_range_ > 0 || gyro_range_ > 0) {
     bool sat = false;
@@ -32,7 +42,32 @@ std::optional<IoError> RecordingBuilder::add(const core::ImuSample& s, size_t li
     if (sat) ++rec_.stats.saturated_samples;
   }
   rec_.samples.push_back(s);
+  last_t_s_ = s.t_s;
+  ++count_;
   return std::nullopt;
+}
+
+void RecordingBuilder::decide_rate() {
+  rate_decided_ = true;
+  if (!(rec_.nominal_rate_hz > 0) && !early_dt_.empty()) {
+    std::vector<double> dts = early_dt_;
+    auto mid = dts.begin() + std::ptrdiff_t((dts.size() - 1) / 2);  // lower median
+    std::nth_element(dts.begin(), mid, dts.end());
+    if (*mid > 0) rec_.nominal_rate_hz = 1.0 / *mid;
+  }
+  if (rec_.nominal_rate_hz > 0) {
+    gap_limit_s_ = 1.5 / rec_.nominal_rate_hz;
+    for (double dt : early_dt_)
+      if (dt > gap_limit_s_) ++rec_.stats.gaps;
+  }
+  early_dt_.clear();
+  early_dt_.shrink_to_fit();
+}
+
+void RecordingBuilder::flush(const char* scan_pos) {
+  if (!rec_.samples.empty()) (*stream_)(rec_.samples.data(), rec_.samples.size());
+  rec_.samples.clear();
+  if (source_ != nullptr && scan_pos != nullptr) source_->release_before(scan_pos);
 }
 
 void RecordingBuilder::warn(size_t line, const std::string& what) {
@@ -45,32 +80,10 @@ void RecordingBuilder::drop_line(size_t line, const std::string& why) {
 }
 
 Result<Recording> RecordingBuilder::finish() {
-  auto& s = rec_.samples;
-  if (s.empty())
+  if (count_ == 0)
     return IoError{path_, last_line_, 0, "no data rows (header only?), expected at least one sample"};
-  // The nominal rate from the median step when the file does not state one: robust to the
-  // repeats and gaps that real logs have.
-  if (!(rec_.nominal_rate_hz > 0) && s.size() > 1) {
-    std::vector<double> dts;
-    dts.reserve(s.size() - 1);
-    for (size_t i = 1; i < s.size(); ++i) {
-      const double dt = s[i].t_s - s[i - 1].t_s;
-      if (dt > 0) dts.push_back(dt);
-    }
-    if (!dts.empty()) {
-      auto mid = dts.begin() + std::ptrdiff_t((dts.size() - 1) / 2);  // lower median
-      std::nth_element(dts.begin(), mid, dts.end());
-      if (*mid > 0) rec_.nominal_rate_hz = 1.0 / *mid;
-    }
-  }
-  if (rec_.nominal_rate_hz > 0) {
-    const double limit = 1.5 / rec_.nominal_rate_hz;
-    for (size_t i = 1; i < s.size(); ++i) {
-      const double dt = s[i].t_s - s[i - 1].t_s;
-      if (dt > limit) ++rec_.stats.gaps;
-      rec_.stats.max_dt_s = std::max(rec_.stats.max_dt_s, dt);
-    }
-  }
+  if (!rate_decided_) decide_rate();
+  if (stream_ != nullptr) flush(nullptr);
   return std::move(rec_);
 }
 
@@ -145,8 +158,8 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
   const int needed = max_index(spec) + 1;
   const bool has_mag = spec.mag[0].index >= 0;
   b.set_has_mag(has_mag);
-  // A rough count of rows so the vector grows once.
-  b.reserve(size_t(std::count(data.begin(), data.end(), '\n')) + 1);
+  // A rough count of rows so the vector grows once (streamed: nothing is kept).
+  if (!b.streamed()) b.reserve(size_t(std::count(data.begin(), data.end(), '\n')) + 1);
 
   LineReader lines(data);
   Line line;
@@ -192,6 +205,7 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
         b.count_nan(nan_count);
         if (auto e = b.add(s, line.number, field_column(text, spec.delimiter, spec.time.index)))
           return *e;
+        b.maybe_flush(text.data());
         ++row;
         continue;
       }
@@ -290,6 +304,7 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
     b.count_nan(nan_count);
     if (auto e = b.add(s, line.number, spec.time.index >= 0 ? col_of(spec.time.index) : 1))
       return *e;
+    b.maybe_flush(text.data());
     ++row;
   }
   b.set_last_line(line.number);

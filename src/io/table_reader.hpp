@@ -9,19 +9,28 @@
 #include <string_view>
 #include <vector>
 
+#include "footnav/io/read_recording.hpp"
 #include "footnav/io/recording.hpp"
 #include "footnav/io/error.hpp"
 #include "text_scan.hpp"
 
 namespace footnav::io::detail {
 
-/// Collects samples and counts what ReadStats counts.
+/// Collects samples and counts what ReadStats counts. Streamed (a chunk function given), it
+/// hands the samples over in chunks instead of keeping them, and gives back the file's pages
+/// behind the scan.
 class RecordingBuilder {
  public:
-  RecordingBuilder(std::string path, std::string format);
+  RecordingBuilder(std::string path, std::string format, const SampleChunkFn* stream = nullptr,
+                   const FileData* source = nullptr);
 
   /// Appends a sample; an error when its time is before the previous one.
   std::optional<IoError> add(const core::ImuSample& s, size_t line, size_t column);
+  /// Streamed: hands over a full chunk; scan_pos is where the scan of the source has come to.
+  void maybe_flush(const char* scan_pos) {
+    if (stream_ != nullptr && rec_.samples.size() >= kChunk) flush(scan_pos);
+  }
+  bool streamed() const { return stream_ != nullptr; }
   void drop_line(size_t line, const std::string& why);
   void warn(size_t line, const std::string& what);
   void count_nan(size_t n) { rec_.stats.nan_fields += n; }
@@ -32,20 +41,36 @@ class RecordingBuilder {
     accel_range_ = accel_mps2;
     gyro_range_ = gyro_radps;
   }
-  void reserve(size_t n) { rec_.samples.reserve(n); }
-  size_t size() const { return rec_.samples.size(); }
+  void reserve(size_t n) {
+    if (stream_ == nullptr) rec_.samples.reserve(n);
+  }
+  size_t size() const { return count_; }
   const std::string& path() const { return path_; }
 
   /// The last line of the file, for the "header only" message.
   void set_last_line(size_t line) { last_line_ = line; }
-  /// The recording; an error when there is no sample at all.
+  /// The recording (without samples when streamed); an error when there is no sample at all.
   Result<Recording> finish();
 
  private:
+  static constexpr size_t kChunk = 4096;
+  /// Intervals that decide the nominal rate when the file states none: the median of the
+  /// first kRateIntervals positive ones (robust to the repeats and gaps of real logs).
+  static constexpr size_t kRateIntervals = 4096;
+  void flush(const char* scan_pos);
+  void decide_rate();
+
   std::string path_;
   Recording rec_;
+  const SampleChunkFn* stream_ = nullptr;
+  const FileData* source_ = nullptr;
   double accel_range_ = 0, gyro_range_ = 0;
   size_t last_line_ = 0;
+  size_t count_ = 0;
+  double last_t_s_ = 0;
+  bool rate_decided_ = false;
+  double gap_limit_s_ = 0;         ///< s: an interval above it is a gap (1.5 nominal periods)
+  std::vector<double> early_dt_;   ///< positive intervals before the rate is decided
 };
 
 /// One column taken into a sample: value = field * scale (+ NaN when its valid flag is 0).

@@ -14,6 +14,7 @@ FileData& FileData::operator=(FileData&& o) noexcept {
     unmap();
     map_ = o.map_;
     map_size_ = o.map_size_;
+    released_ = o.released_;
     copy_ = std::move(o.copy_);
     o.map_ = nullptr;
     o.map_size_ = 0;
@@ -27,7 +28,17 @@ void FileData::unmap() {
   map_size_ = 0;
 }
 
-Result<FileData> read_whole_file(const std::string& path) {
+void FileData::release_before(const char* upto) const {
+  if (map_ == nullptr || upto < map_ || upto > map_ + map_size_) return;
+  static const size_t page = size_t(::sysconf(_SC_PAGESIZE));
+  const size_t end = size_t(upto - map_) / page * page;
+  if (end <= released_) return;
+  // A private read-only mapping: dropped pages read back from the file if touched again.
+  ::madvise(const_cast<char*>(map_) + released_, end - released_, MADV_DONTNEED);
+  released_ = end;
+}
+
+Result<FileData> read_whole_file(const std::string& path, FileAccess access) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0)
     return IoError{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
@@ -36,8 +47,10 @@ Result<FileData> read_whole_file(const std::string& path) {
   if (fd < 0) return IoError{path, 0, 0, std::string("cannot open: ") + std::strerror(errno)};
   FileData out;
   if (S_ISREG(st.st_mode) && st.st_size > 0) {
-    void* m = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    const int flags = MAP_PRIVATE | (access == FileAccess::kWhole ? MAP_POPULATE : 0);
+    void* m = ::mmap(nullptr, size_t(st.st_size), PROT_READ, flags, fd, 0);
     if (m != MAP_FAILED) {
+      if (access == FileAccess::kStreamed) ::madvise(m, size_t(st.st_size), MADV_SEQUENTIAL);
       ::close(fd);
       out.map_ = static_cast<const char*>(m);
       out.map_size_ = size_t(st.st_size);

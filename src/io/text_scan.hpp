@@ -14,6 +14,15 @@
 
 namespace footnav::io::detail {
 
+/// kWhole: the file is mapped and paged in at once (fastest for a file read whole);
+/// kStreamed: paged in as it is scanned and given back behind the scan (release_before).
+enum class FileAccess { kWhole, kStreamed };
+
+/// kStreamed for a reader that hands its samples on as it goes (a chunk function given).
+inline FileAccess access_for(const void* stream) {
+  return stream != nullptr ? FileAccess::kStreamed : FileAccess::kWhole;
+}
+
 /// A file's bytes, mapped read-only (no copy, no zero-fill: page faults are what a
 /// 36 MB read costs most) or, for files that cannot be mapped, read into a string.
 class FileData {
@@ -27,16 +36,22 @@ class FileData {
 
   std::string_view view() const { return map_ ? std::string_view(map_, map_size_) : copy_; }
 
+  /// Streamed reading: gives the mapped pages wholly before `upto` (a pointer into view())
+  /// back to the system, so the resident memory of a long scan stays bounded. A no-op for
+  /// a file read into memory.
+  void release_before(const char* upto) const;
+
  private:
-  friend Result<FileData> read_whole_file(const std::string& path);
+  friend Result<FileData> read_whole_file(const std::string& path, FileAccess access);
   void unmap();
   const char* map_ = nullptr;
   size_t map_size_ = 0;
+  mutable size_t released_ = 0;  ///< bytes at the start already given back
   std::string copy_;
 };
 
 /// The whole file, or an error naming why not (missing, a folder, unreadable).
-Result<FileData> read_whole_file(const std::string& path);
+Result<FileData> read_whole_file(const std::string& path, FileAccess access = FileAccess::kWhole);
 
 /// One line without its '\n' or "\r\n".
 struct Line {

@@ -5,26 +5,33 @@
 
 namespace footnav::io {
 
-Status write_trajectory_csv(const std::string& path, const std::vector<core::Pose>& poses) {
+Result<TrajectoryCsvWriter> TrajectoryCsvWriter::open(const std::string& path) {
   auto opened = AtomicFileWriter::open(path);
   if (!opened) return opened.error();
-  AtomicFileWriter& w = opened.value();
-  w.write("t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step\n");
-  for (const auto& p : poses) {
-    const core::Euler e = p.q_b_to_w.to_euler();
-    w.write_fixed(p.t_s, 9);
-    const double v[] = {p.p_w.x, p.p_w.y, p.p_w.z, p.v_w.x, p.v_w.y, p.v_w.z, e.roll, e.pitch, e.yaw};
-    for (const double x : v) {
-      w.put(',');
-      w.write_fixed(x, 6);
-    }
-    w.put(',');
-    w.put(p.stance ? '1' : '0');
-    w.put(',');
-    w.write_uint(p.step);
-    w.put('\n');
+  opened.value().write("t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step\n");
+  return TrajectoryCsvWriter(std::move(opened.value()));
+}
+
+void TrajectoryCsvWriter::add(const core::Pose& p) {
+  const core::Euler e = p.q_b_to_w.to_euler();
+  w_.write_fixed(p.t_s, 9);
+  const double v[] = {p.p_w.x, p.p_w.y, p.p_w.z, p.v_w.x, p.v_w.y, p.v_w.z, e.roll, e.pitch, e.yaw};
+  for (const double x : v) {
+    w_.put(',');
+    w_.write_fixed(x, 6);
   }
-  return w.commit();
+  w_.put(',');
+  w_.put(p.stance ? '1' : '0');
+  w_.put(',');
+  w_.write_uint(p.step);
+  w_.put('\n');
+}
+
+Status write_trajectory_csv(const std::string& path, const std::vector<core::Pose>& poses) {
+  auto w = TrajectoryCsvWriter::open(path);
+  if (!w) return w.error();
+  for (const auto& p : poses) w.value().add(p);
+  return w.value().commit();
 }
 
 Result<std::vector<core::Pose>> read_trajectory_csv(const std::string& path) {
@@ -46,30 +53,37 @@ Result<std::vector<core::Pose>> read_trajectory_csv(const std::string& path) {
   return poses;
 }
 
-Status write_steps_csv(const std::string& path, const std::vector<core::StepEvent>& steps) {
+Result<StepsCsvWriter> StepsCsvWriter::open(const std::string& path) {
   auto opened = AtomicFileWriter::open(path);
   if (!opened) return opened.error();
-  AtomicFileWriter& w = opened.value();
-  w.write("index,t_start_s,t_end_s,dx_m,dy_m,dz_m,x_end_m,y_end_m,z_end_m,height_class,heading_rad\n");
-  for (const auto& s : steps) {
-    w.write_uint(s.index);
-    w.put(',');
-    w.write_fixed(s.t_start_s, 9);
-    w.put(',');
-    w.write_fixed(s.t_end_s, 9);
-    const core::Vec3 d = s.p_end_w - s.p_start_w;
-    const double v[] = {d.x, d.y, d.z, s.p_end_w.x, s.p_end_w.y, s.p_end_w.z};
-    for (const double x : v) {
-      w.put(',');
-      w.write_fixed(x, 6);
-    }
-    w.put(',');
-    w.write_int(s.height_class);
-    w.put(',');
-    w.write_fixed(s.heading_rad, 6);
-    w.put('\n');
+  opened.value().write("index,t_start_s,t_end_s,dx_m,dy_m,dz_m,x_end_m,y_end_m,z_end_m,height_class,heading_rad\n");
+  return StepsCsvWriter(std::move(opened.value()));
+}
+
+void StepsCsvWriter::add(const core::StepEvent& s) {
+  w_.write_uint(s.index);
+  w_.put(',');
+  w_.write_fixed(s.t_start_s, 9);
+  w_.put(',');
+  w_.write_fixed(s.t_end_s, 9);
+  const core::Vec3 d = s.p_end_w - s.p_start_w;
+  const double v[] = {d.x, d.y, d.z, s.p_end_w.x, s.p_end_w.y, s.p_end_w.z};
+  for (const double x : v) {
+    w_.put(',');
+    w_.write_fixed(x, 6);
   }
-  return w.commit();
+  w_.put(',');
+  w_.write_int(s.height_class);
+  w_.put(',');
+  w_.write_fixed(s.heading_rad, 6);
+  w_.put('\n');
+}
+
+Status write_steps_csv(const std::string& path, const std::vector<core::StepEvent>& steps) {
+  auto w = StepsCsvWriter::open(path);
+  if (!w) return w.error();
+  for (const auto& s : steps) w.value().add(s);
+  return w.value().commit();
 }
 
 }  // namespace footnav::io

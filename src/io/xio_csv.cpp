@@ -26,8 +26,8 @@ double unit_scale(std::string_view unit) {
   return 0;
 }
 
-Result<Recording> read_xio(const std::string& path, bool ximu) {
-  auto file = read_whole_file(path);
+Result<Recording> read_xio(const std::string& path, bool ximu, const SampleChunkFn* stream) {
+  auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
   const char* hint = ximu ? "an x-IMU header 'Packet number,Gyroscope X (deg/s),...'"
@@ -80,7 +80,7 @@ Result<Recording> read_xio(const std::string& path, bool ximu) {
   const int mags = (spec.mag[0].index >= 0) + (spec.mag[1].index >= 0) + (spec.mag[2].index >= 0);
   if (mags != 3) spec.mag[0].index = spec.mag[1].index = spec.mag[2].index = -1;
 
-  RecordingBuilder b(path, ximu ? "ximu-csv" : "xio-ngimu-csv");
+  RecordingBuilder b(path, ximu ? "ximu-csv" : "xio-ngimu-csv", stream, &file.value());
   if (ximu) {
     spec.rate_hz = 256;
     b.set_nominal_rate(256);
@@ -95,7 +95,11 @@ Result<Recording> read_xio(const std::string& path, bool ximu) {
 
 }  // namespace
 
-Result<Recording> read_xio_ngimu_csv(const std::string& path) { return read_xio(path, false); }
-Result<Recording> read_ximu_csv(const std::string& path) { return read_xio(path, true); }
+Result<Recording> read_xio_ngimu_csv(const std::string& path, const SampleChunkFn* stream) {
+  return read_xio(path, false, stream);
+}
+Result<Recording> read_ximu_csv(const std::string& path, const SampleChunkFn* stream) {
+  return read_xio(path, true, stream);
+}
 
 }  // namespace footnav::io::detail

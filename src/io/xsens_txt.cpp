@@ -16,8 +16,8 @@ namespace {
 constexpr double kXsensMagUnit_uT = 50;
 }
 
-Result<Recording> read_xsens_txt(const std::string& path) {
-  auto file = read_whole_file(path);
+Result<Recording> read_xsens_txt(const std::string& path, const SampleChunkFn* stream) {
+  auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
   constexpr const char* hint = "'Acquisition frequency: <rate> Hz' then a tab-separated header";
@@ -61,7 +61,7 @@ Result<Recording> read_xsens_txt(const std::string& path) {
                      std::string("missing column Acc_") + char('X' + k) + " or Gyr_" + char('X' + k)};
   if (spec.mag[0].index < 0 || spec.mag[1].index < 0 || spec.mag[2].index < 0)
     spec.mag[0].index = spec.mag[1].index = spec.mag[2].index = -1;
-  RecordingBuilder b(path, "xsens-txt");
+  RecordingBuilder b(path, "xsens-txt", stream, &file.value());
   b.set_nominal_rate(rate);
   return read_table(data, 2, spec, b);
 }

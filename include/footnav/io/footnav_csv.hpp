@@ -8,6 +8,7 @@
 
 #include "footnav/core/sample.hpp"
 #include "footnav/io/error.hpp"
+#include "footnav/io/read_recording.hpp"
 #include "footnav/io/recording.hpp"
 
 namespace footnav::io {
@@ -15,6 +16,8 @@ namespace footnav::io {
 /// Reads a footnav CSV. Columns are found by their header names, in any order; the
 /// magnetometer columns are optional (all three or none). CRLF line ends are accepted.
 Result<Recording> read_footnav_csv(const std::string& path);
+/// Streamed (see stream_recording): the samples go to `stream` in chunks, none are kept.
+Result<Recording> read_footnav_csv(const std::string& path, const SampleChunkFn* stream);
 
 /// Writes samples as a footnav CSV through a temporary file (all or nothing). The
 /// magnetometer columns are written when any sample has_mag; others get "nan" there.

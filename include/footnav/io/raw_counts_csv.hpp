@@ -20,6 +20,7 @@
 #include "footnav/core/mpu6050.hpp"
 #include "footnav/core/sample.hpp"
 #include "footnav/io/error.hpp"
+#include "footnav/io/read_recording.hpp"
 #include "footnav/io/recording.hpp"
 
 namespace footnav::io {
@@ -99,5 +100,7 @@ std::string raw_counts_metadata_line(const RawCountsConfig& config, double nomin
 
 /// Reads a whole raw counts recording ("raw-counts-csv").
 Result<Recording> read_raw_counts_csv(const std::string& path);
+/// Streamed (see stream_recording): the samples go to `stream` in chunks, none are kept.
+Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunkFn* stream);
 
 }  // namespace footnav::io

@@ -3,6 +3,8 @@
 // and uses the file's own timestamps.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,17 @@ struct ReadOptions {
 
 /// Reads any supported recording.
 Result<Recording> read_recording(const std::string& path, const ReadOptions& options = {});
+
+/// Receives samples in time order, in chunks of up to 4096 (stream_recording).
+using SampleChunkFn = std::function<void(const core::ImuSample* samples, size_t count)>;
+
+/// read_recording() that hands the samples over in chunks as they are parsed instead of
+/// keeping them, so that a text recording of any length is read in bounded memory (a .mat
+/// file is read whole, then handed over). The Recording returned has no samples; its format,
+/// rate and stats are those read_recording() gives. On an error, chunks already delivered are
+/// void: the caller must drop what it made of them.
+Result<Recording> stream_recording(const std::string& path, const ReadOptions& options,
+                                   const SampleChunkFn& on_samples);
 
 /// The format "auto" would choose for this file, or an error saying why none fits.
 Result<std::string> detect_format(const std::string& path);

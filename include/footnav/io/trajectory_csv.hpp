@@ -5,15 +5,41 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "footnav/core/sample.hpp"
+#include "footnav/io/atomic_file.hpp"
 #include "footnav/io/error.hpp"
 
 namespace footnav::io {
 
 /// One row per pose; time to 1 ns, positions and velocities to 1 um(/s), angles to 1 urad.
 Status write_trajectory_csv(const std::string& path, const std::vector<core::Pose>& poses);
+
+/// The trajectory CSV row by row, for a stream of poses; all or nothing (AtomicFileWriter).
+class TrajectoryCsvWriter {
+ public:
+  static Result<TrajectoryCsvWriter> open(const std::string& path);
+  void add(const core::Pose& pose);
+  Status commit() { return w_.commit(); }
+
+ private:
+  explicit TrajectoryCsvWriter(AtomicFileWriter w) : w_(std::move(w)) {}
+  AtomicFileWriter w_;
+};
+
+/// The steps CSV row by row.
+class StepsCsvWriter {
+ public:
+  static Result<StepsCsvWriter> open(const std::string& path);
+  void add(const core::StepEvent& step);
+  Status commit() { return w_.commit(); }
+
+ private:
+  explicit StepsCsvWriter(AtomicFileWriter w) : w_(std::move(w)) {}
+  AtomicFileWriter w_;
+};
 
 /// Reads a trajectory CSV back; q_b_to_w is rebuilt from roll/pitch/yaw.
 Result<std::vector<core::Pose>> read_trajectory_csv(const std::string& path);
