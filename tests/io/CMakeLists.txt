@@ -5,6 +5,7 @@ footnav_add_test(footnav_io_tests
   footnav_csv_test.cpp
   trajectory_csv_test.cpp
   readers_test.cpp
+  stream_recording_test.cpp
   real_recordings_test.cpp
 )
 target_link_libraries(footnav_io_tests PRIVATE footnav::io)

@@ -1,5 +1,6 @@
 // Each reader on the shared real recordings (FOOTNAV_DATA): counts derived from the files'
 // own line structure, rates, and a still start (|accel| ~ g, |gyro| ~ 0).
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -64,6 +65,29 @@ TEST_P(RealRecording, ReadsWithSaneStillStart) {
   EXPECT_LT(g / double(n), 0.15) << "rad/s";
   for (size_t i = 1; i < rec.samples.size(); ++i)
     ASSERT_GE(rec.samples[i].t_s, rec.samples[i - 1].t_s) << i;
+
+  // Streamed: the same samples in chunks of at most 4096, and the same figures.
+  std::vector<core::ImuSample> streamed;
+  size_t largest_chunk = 0;
+  auto sr = stream_recording(p, o, [&](const core::ImuSample* s, size_t n) {
+    largest_chunk = std::max(largest_chunk, n);
+    streamed.insert(streamed.end(), s, s + n);
+  });
+  ASSERT_TRUE(sr.ok()) << sr.error().to_string();
+  EXPECT_TRUE(sr.value().samples.empty());
+  EXPECT_LE(largest_chunk, 4096u);
+  ASSERT_EQ(streamed.size(), rec.samples.size());
+  for (size_t i = 0; i < streamed.size(); ++i) {
+    ASSERT_EQ(streamed[i].t_s, rec.samples[i].t_s) << i;
+    ASSERT_EQ(streamed[i].accel_b.x, rec.samples[i].accel_b.x) << i;
+    ASSERT_EQ(streamed[i].gyro_b.z, rec.samples[i].gyro_b.z) << i;
+    ASSERT_EQ(streamed[i].has_mag, rec.samples[i].has_mag) << i;
+  }
+  EXPECT_EQ(sr.value().nominal_rate_hz, rec.nominal_rate_hz);
+  EXPECT_EQ(sr.value().stats.gaps, rec.stats.gaps);
+  EXPECT_EQ(sr.value().stats.repeated_timestamps, rec.stats.repeated_timestamps);
+  EXPECT_EQ(sr.value().stats.nan_fields, rec.stats.nan_fields);
+  EXPECT_EQ(sr.value().stats.max_dt_s, rec.stats.max_dt_s);
 }
 
 INSTANTIATE_TEST_SUITE_P(

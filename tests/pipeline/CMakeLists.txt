@@ -1,0 +1,5 @@
+# tests of footnav::pipeline
+footnav_add_test(footnav_pipeline_tests
+  stream_track_test.cpp
+)
+target_link_libraries(footnav_pipeline_tests PRIVATE footnav::pipeline footnav::sim)
