@@ -1,6 +1,7 @@
 // libFuzzer target of one recording reader, chosen at compile time by FOOTNAV_FUZZ_FORMAT
 // ("auto" goes through format recognition). Arbitrary bytes are the file; the reader must
-// return a recording or an error, never crash, hang or break the Recording contract.
+// return a recording or an error, never crash, hang or break the Recording contract; the
+// streamed reader must hand over the same samples or give the same error.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -33,6 +34,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     options.gyro_unit = "deg/s";
   }
   const auto rec = footnav::io::read_recording(file.path(), options);
+  // The streamed reader agrees with the whole one: the same samples, or the same error.
+  size_t streamed = 0;
+  const auto str = footnav::io::stream_recording(
+      file.path(), options, [&](const footnav::core::ImuSample* s, size_t n) {
+        if (n == 0 || n > 4096) violated("streamed chunk of a bad size");
+        for (size_t i = 0; i < n; ++i) {
+          if (rec.ok() && (streamed + i >= rec.value().samples.size() ||
+                           !(s[i].t_s == rec.value().samples[streamed + i].t_s)))
+            violated("streamed samples differ from the whole read");
+        }
+        streamed += n;
+      });
+  if (rec.ok() != str.ok()) violated("streamed and whole reads disagree on success");
+  if (!rec.ok() && rec.error().to_string() != str.error().to_string())
+    violated("streamed and whole reads give different errors");
+  if (rec.ok() && streamed != rec.value().samples.size()) violated("streamed sample count differs");
   if (!rec.ok()) {
     // Every error names the file it is about and says what was expected.
     if (rec.error().file != file.path()) violated("error does not name the file");
