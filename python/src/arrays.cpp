@@ -56,8 +56,8 @@ void check_finite_values(const Array& a, const char* name, bool rows3) {
 
 }  // namespace
 
-std::vector<core::ImuSample> samples_from_arrays(py::handle t, py::handle accel, py::handle gyro,
-                                                 py::handle mag, bool check_finite, bool single) {
+SampleArrays::SampleArrays(py::handle t, py::handle accel, py::handle gyro, py::handle mag,
+                           bool check_finite, bool single) {
   Array ta = as_array(t, "t");
   if (single && ta.ndim() == 0) ta = Array::ensure(ta.reshape({1}));
   if (ta.ndim() != 1)
@@ -74,23 +74,28 @@ std::vector<core::ImuSample> samples_from_arrays(py::handle t, py::handle accel,
     check_finite_values(aa, "accel", true);
     check_finite_values(ga, "gyro", true);
   }
+  keep_[0] = ta;
+  keep_[1] = aa;
+  keep_[2] = ga;
+  n_ = static_cast<size_t>(n);
+  t_ = ta.data();
+  a_ = aa.data();
+  g_ = ga.data();
+  if (has_mag) {
+    keep_[3] = ma;
+    m_ = ma.data();
+  }
+}
 
+std::vector<core::ImuSample> samples_from_arrays(py::handle t, py::handle accel, py::handle gyro,
+                                                 py::handle mag, bool check_finite, bool single) {
+  const SampleArrays arrays(t, accel, gyro, mag, check_finite, single);
   // Filled in one pass (reserve, then push_back): a sized vector would zero the memory first.
   std::vector<core::ImuSample> samples;
-  samples.reserve(static_cast<size_t>(n));
-  const double* tp = ta.data();
-  const double* ap = aa.data();
-  const double* gp = ga.data();
-  const double* mp = has_mag ? ma.data() : nullptr;
-  for (py::ssize_t i = 0; i < n; ++i) {
-    core::ImuSample s;
-    s.t_s = tp[i];
-    s.accel_b = {core::real(ap[3 * i]), core::real(ap[3 * i + 1]), core::real(ap[3 * i + 2])};
-    s.gyro_b = {core::real(gp[3 * i]), core::real(gp[3 * i + 1]), core::real(gp[3 * i + 2])};
-    if (mp) {
-      s.mag_b = {core::real(mp[3 * i]), core::real(mp[3 * i + 1]), core::real(mp[3 * i + 2])};
-      s.has_mag = true;
-    }
+  samples.reserve(arrays.size());
+  core::ImuSample s;
+  for (size_t i = 0; i < arrays.size(); ++i) {
+    arrays.at(i, &s);
     samples.push_back(s);
   }
   return samples;

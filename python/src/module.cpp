@@ -44,8 +44,14 @@ pipeline::TrackResult run_track(const std::vector<core::ImuSample>& samples,
 PyTrackResult track(py::handle t, py::handle accel, py::handle gyro, py::handle mag,
                     const std::string& method, bool check_finite, const py::kwargs& settings) {
   const pipeline::TrackOptions options = options_of(method, settings);
-  const std::vector<core::ImuSample> samples = samples_from_arrays(t, accel, gyro, mag, check_finite);
-  pipeline::TrackResult r = run_track(samples, options);
+  // The tracker reads the arrays in place: no vector of samples is built.
+  const SampleArrays arrays(t, accel, gyro, mag, check_finite);
+  pipeline::TrackResult r;
+  {
+    py::gil_scoped_release release;
+    r = pipeline::track(arrays.size(), [&arrays](size_t i, core::ImuSample* s) { arrays.at(i, s); }, options);
+  }
+  if (!r.error.empty()) throw py::value_error(r.error);
   return make_result(method, std::move(r.poses), r.steps, r.summary);
 }
 

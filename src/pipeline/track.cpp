@@ -39,22 +39,28 @@ bool is_method(const std::string& name) {
   return std::find(n.begin(), n.end(), name) != n.end();
 }
 
-TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOptions& options) {
+TrackResult track(size_t count, const SampleAt& sample_at, const TrackOptions& options) {
   TrackResult result;
-  CollectSink sink(&result, samples.size(), options.record_diagnostics);
+  CollectSink sink(&result, count, options.record_diagnostics);
   StreamTracker tracker(options, &sink);
   if (!tracker.error().empty()) {
     result.error = tracker.error();
     return result;
   }
-  for (size_t i = 0; i < samples.size(); ++i) {
-    tracker.push(samples[i]);
-    if (options.progress && (i + 1) % kProgressEvery == 0) options.progress(i + 1, samples.size());
+  core::ImuSample s;
+  for (size_t i = 0; i < count; ++i) {
+    sample_at(i, &s);
+    tracker.push(s);
+    if (options.progress && (i + 1) % kProgressEvery == 0) options.progress(i + 1, count);
   }
-  if (options.progress) options.progress(samples.size(), samples.size());
+  if (options.progress) options.progress(count, count);
   tracker.finish();
   result.summary = tracker.summary();
   return result;
+}
+
+TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOptions& options) {
+  return track(samples.size(), [&samples](size_t i, core::ImuSample* s) { *s = samples[i]; }, options);
 }
 
 }  // namespace footnav::pipeline

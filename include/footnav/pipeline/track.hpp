@@ -71,4 +71,11 @@ struct TrackResult {
 
 TrackResult track(const std::vector<core::ImuSample>& samples, const TrackOptions& options);
 
+/// Fills sample i (0 <= i < count) for track() below.
+using SampleAt = std::function<void(size_t i, core::ImuSample* sample)>;
+
+/// track() over `count` samples made on demand, in order (e.g. read from strided arrays
+/// without building a vector of samples first).
+TrackResult track(size_t count, const SampleAt& sample_at, const TrackOptions& options);
+
 }  // namespace footnav::pipeline
