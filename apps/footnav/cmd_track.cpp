@@ -8,7 +8,7 @@
 #include "footnav/io/trajectory_csv.hpp"
 #include "footnav/pipeline/stream_track.hpp"
 #include "footnav/pipeline/track.hpp"
-#include "footnav/io/read_recording.hpp"
+#include "footnav/io/read_ahead.hpp"
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/report/plots.hpp"
 #include "json_output.hpp"
@@ -82,7 +82,8 @@ int run_track(const TrackArgs& a) {
     print_error(tracker.error());
     return 1;
   }
-  auto rec = io::stream_recording(a.input, a.read, [&tracker](const core::ImuSample* s, size_t n) {
+  // Parsed on a second thread while this one tracks and writes.
+  auto rec = io::stream_recording_read_ahead(a.input, a.read, [&tracker](const core::ImuSample* s, size_t n) {
     for (size_t i = 0; i < n; ++i) tracker.push(s[i]);
   });
   if (!rec.ok()) {

@@ -10,6 +10,7 @@ add_library(footnav_io STATIC
   openshoe_txt.cpp
   pyshoe_mat.cpp
   raw_counts_csv.cpp
+  read_ahead.cpp
   read_recording.cpp
   table_reader.cpp
   text_scan.cpp
@@ -20,6 +21,7 @@ add_library(footnav_io STATIC
 )
 add_library(footnav::io ALIAS footnav_io)
 set_target_properties(footnav_io PROPERTIES EXPORT_NAME io OUTPUT_NAME footnav_io)
-target_link_libraries(footnav_io PUBLIC footnav::core PRIVATE PkgConfig::MATIO z)
+find_package(Threads REQUIRED)
+target_link_libraries(footnav_io PUBLIC footnav::core Threads::Threads PRIVATE PkgConfig::MATIO z)
 target_compile_options(footnav_io PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS footnav_io EXPORT footnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -76,6 +76,7 @@ AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& o) noexcept
       fd_(o.fd_),
       buf_(std::move(o.buf_)),
       pos_(o.pos_),
+      written_(o.written_),
       error_(std::move(o.error_)) {
   o.fd_ = -1;
   o.temp_path_.clear();
@@ -90,6 +91,7 @@ AtomicFileWriter& AtomicFileWriter::operator=(AtomicFileWriter&& o) noexcept {
     fd_ = o.fd_;
     buf_ = std::move(o.buf_);
     pos_ = o.pos_;
+    written_ = o.written_;
     error_ = std::move(o.error_);
     o.fd_ = -1;
     o.temp_path_.clear();
@@ -126,6 +128,12 @@ void AtomicFileWriter::flush_buffer() {
     }
     done += size_t(n);
   }
+  if (!error_ && !temp_path_.empty()) {
+    // Start writing this block back now (asynchronous): the fsync of commit() then has little
+    // left to wait for, instead of the whole file at once.
+    ::sync_file_range(fd_, off_t(written_), off_t(done), SYNC_FILE_RANGE_WRITE);
+  }
+  written_ += done;
   pos_ = 0;
 }
 

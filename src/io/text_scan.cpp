@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 
 namespace footnav::io::detail {
@@ -15,6 +16,7 @@ FileData& FileData::operator=(FileData&& o) noexcept {
     map_ = o.map_;
     map_size_ = o.map_size_;
     released_ = o.released_;
+    populated_ = o.populated_;
     copy_ = std::move(o.copy_);
     o.map_ = nullptr;
     o.map_size_ = 0;
@@ -36,6 +38,22 @@ void FileData::release_before(const char* upto) const {
   // A private read-only mapping: dropped pages read back from the file if touched again.
   ::madvise(const_cast<char*>(map_) + released_, end - released_, MADV_DONTNEED);
   released_ = end;
+  populate_to(size_t(upto - map_) + kWindow);
+}
+
+void FileData::populate_to(size_t end) const {
+#ifdef MADV_POPULATE_READ
+  static const size_t page = size_t(::sysconf(_SC_PAGESIZE));
+  end = std::min(map_size_, end);
+  // Only whole windows (or the rest of the file) at a time: few calls.
+  if (map_ == nullptr || end <= populated_ || (end < map_size_ && end - populated_ < kWindow / 2)) return;
+  const size_t from = populated_ / page * page;
+  // Older kernels refuse the advice (EINVAL): the pages then fault in one by one, as usual.
+  ::madvise(const_cast<char*>(map_) + from, end - from, MADV_POPULATE_READ);
+  populated_ = end;
+#else
+  (void)end;
+#endif
 }
 
 Result<FileData> read_whole_file(const std::string& path, FileAccess access) {
@@ -54,6 +72,7 @@ Result<FileData> read_whole_file(const std::string& path, FileAccess access) {
       ::close(fd);
       out.map_ = static_cast<const char*>(m);
       out.map_size_ = size_t(st.st_size);
+      if (access == FileAccess::kStreamed) out.populate_to(FileData::kWindow);
       return out;
     }
   }

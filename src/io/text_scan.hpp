@@ -37,16 +37,22 @@ class FileData {
   std::string_view view() const { return map_ ? std::string_view(map_, map_size_) : copy_; }
 
   /// Streamed reading: gives the mapped pages wholly before `upto` (a pointer into view())
-  /// back to the system, so the resident memory of a long scan stays bounded. A no-op for
-  /// a file read into memory.
+  /// back to the system, so the resident memory of a long scan stays bounded, and maps the
+  /// next window after it in one call (a page fault per page costs more than the parse on a
+  /// virtual machine). A no-op for a file read into memory.
   void release_before(const char* upto) const;
+
+  /// Bytes mapped ahead of the scan at a time, streamed.
+  static constexpr size_t kWindow = size_t(8) << 20;
 
  private:
   friend Result<FileData> read_whole_file(const std::string& path, FileAccess access);
   void unmap();
   const char* map_ = nullptr;
   size_t map_size_ = 0;
-  mutable size_t released_ = 0;  ///< bytes at the start already given back
+  mutable size_t released_ = 0;   ///< bytes at the start already given back
+  mutable size_t populated_ = 0;  ///< bytes at the start already mapped in (streamed)
+  void populate_to(size_t end) const;
   std::string copy_;
 };
 

@@ -62,6 +62,7 @@ class AtomicFileWriter {
   int fd_ = -1;
   std::unique_ptr<char[]> buf_;
   size_t pos_ = 0;
+  uint64_t written_ = 0;  ///< bytes handed to the file so far
   std::optional<IoError> error_;
 };
 
