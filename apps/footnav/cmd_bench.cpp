@@ -5,7 +5,7 @@
 // peak resident memory of `footnav track` on a one-hour and on a long walk instead.
 // The Google Benchmark target footnav_bench (bench/) measures the same things in more detail.
 #include <fmt/core.h>
-#include <spawn.h>
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -38,7 +38,6 @@
 #include "json_output.hpp"
 #include "reader_options.hpp"
 
-extern char** environ;
 
 namespace footnav::app {
 namespace {
@@ -122,8 +121,16 @@ Child run_child(std::vector<std::string> args) {
   argv.push_back(nullptr);
   Child c;
   const auto t0 = std::chrono::steady_clock::now();
-  pid_t pid = 0;
-  if (posix_spawn(&pid, "/proc/self/exe", nullptr, nullptr, argv.data(), environ) != 0) return c;
+  // fork + exec, not posix_spawn: a vfork-style spawn runs the child on this process's memory
+  // until exec, and Linux then counts this process's peak as the child's ru_maxrss. After a
+  // fork the child's count starts from this process's current memory, kept small here.
+  ::malloc_trim(0);
+  const pid_t pid = ::fork();
+  if (pid < 0) return c;
+  if (pid == 0) {
+    ::execv("/proc/self/exe", argv.data());
+    ::_exit(127);
+  }
   int status = 0;
   struct rusage usage {};
   if (wait4(pid, &status, 0, &usage) < 0) return c;
