@@ -61,7 +61,8 @@ struct Quat {
   Quat normalized() const {
     const real n = std::sqrt(squared_norm());
     if (!(n > real(0))) return identity();
-    return {w / n, x / n, y / n, z / n};
+    const real k = real(1) / n;  // one division, four products
+    return {w * k, x * k, y * k, z * k};
   }
 
   /// Paper Eq. (5): the rotation matrix Q21 (body to world).
