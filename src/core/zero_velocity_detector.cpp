@@ -21,7 +21,20 @@ const char* to_string(ZeroVelocityStatistic s) {
 
 ZeroVelocityDetector::ZeroVelocityDetector(const ZeroVelocityDetectorSettings& settings)
     : settings_(settings) {
+  // The settings' logarithms, once (the threshold adapts in ln T).
+  ln_threshold_ = std::log(settings_.threshold);
+  ln_threshold_min_ = std::log(settings_.threshold_min);
+  ln_threshold_max_ = std::log(settings_.threshold_max);
+  ln_peak_ratio_ = std::log(settings_.peak_ratio);
   reset();
+}
+
+real ZeroVelocityDetector::ExpCache::operator()(real x) {
+  if (x != x_) {
+    x_ = x;
+    value_ = std::exp(x);
+  }
+  return value_;
 }
 
 void ZeroVelocityDetector::reset() {
@@ -29,7 +42,7 @@ void ZeroVelocityDetector::reset() {
   head_ = count_ = 0;
   stance_ = true;
   seen_swing_ = false;
-  ln_peak_ = ln_floor_ = std::log(settings_.threshold);
+  ln_peak_ = ln_floor_ = ln_threshold_;
   block_head_ = blocks_ = 0;
   block_elapsed_s_ = 0;
   candidate_s_ = swing_s_ = 0;
@@ -106,7 +119,7 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   const real ln_t = std::log(T > real(1e-12) ? T : real(1e-12));
 
   // Threshold: fixed, or adapted to the gait's stance floor and swing peak (ln T).
-  real ln_thr = std::log(s.threshold);
+  real ln_thr = ln_threshold_;
   if (s.adaptive) {
     // Sliding extrema of ln T over memory_s: block kBlocks-1 is the one being filled.
     if (blocks_ == 0 || block_elapsed_s_ >= s.memory_s / kBlocks) {
@@ -125,19 +138,20 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
     }
     if (seen_swing_) {
       const real by_floor = ln_floor_ + s.adaptive_fraction * (ln_peak_ - ln_floor_);
-      const real by_peak = ln_peak_ - std::log(s.peak_ratio);
+      const real by_peak = ln_peak_ - ln_peak_ratio_;
       ln_thr = by_floor > by_peak ? by_floor : by_peak;
     }
-    const real lo = std::log(s.threshold_min), hi = std::log(s.threshold_max);
+    const real lo = ln_threshold_min_, hi = ln_threshold_max_;
     ln_thr = ln_thr < lo ? lo : (ln_thr > hi ? hi : ln_thr);
   }
-  const real thr = std::exp(ln_thr);
+  // The exponentials change only when the floor or the peak does: cached.
+  const real thr = exp_threshold_(ln_thr);
   const bool raw = T < (stance_ ? thr * s.hysteresis_ratio : thr);
 
   diag_.statistic = T;
   diag_.threshold = thr;
-  diag_.floor = std::exp(ln_floor_);
-  diag_.peak = std::exp(ln_peak_);
+  diag_.floor = exp_floor_(ln_floor_);
+  diag_.peak = exp_peak_(ln_peak_);
   diag_.raw_stance = raw;
   diag_.swing_ended = false;
   diag_.short_swing = false;

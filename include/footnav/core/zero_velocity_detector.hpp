@@ -102,6 +102,16 @@ class ZeroVelocityDetector {
   real ln_peak_ = 0, ln_floor_ = 0;
   real candidate_s_ = 0;  ///< s the raw decision has said stance during a swing
   real swing_s_ = 0;      ///< s of the current swing
+  real ln_threshold_ = 0, ln_threshold_min_ = 0, ln_threshold_max_ = 0, ln_peak_ratio_ = 0;
+  /// exp(x), recomputed only when x changes.
+  class ExpCache {
+   public:
+    real operator()(real x);
+
+   private:
+    real x_ = 0, value_ = 1;
+  };
+  ExpCache exp_threshold_, exp_floor_, exp_peak_;
 };
 
 }  // namespace footnav::core
