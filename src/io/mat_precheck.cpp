@@ -80,6 +80,10 @@ struct Checker {
       ++index;
       at += 8 + size_t((nbytes + 7) / 8 * 8);
     }
+    // A variable that ends before its dimensions or name: libmatio would read them from
+    // whatever follows (an empty miMATRIX, 0 bytes, is a legal placeholder).
+    if (in_matrix && !data.empty() && index < 3)
+      return error(base, "variable ends before its array flags, dimensions and name");
     return std::nullopt;
   }
 

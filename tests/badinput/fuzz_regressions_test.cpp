@@ -220,6 +220,23 @@ TEST_F(MatFile, DimensionsOfAnotherTypeAreAnError) {
   EXPECT_NE(r.error().message.find("dimensions are not"), std::string::npos) << r.error().to_string();
 }
 
+// Finding 5 (fuzz_read_pyshoe_mat, 10-minute run): a miMATRIX whose declared size ends after
+// its array flags, followed by a dimensions element of 8 x 4.2 billion: libmatio read the
+// dimensions past the variable's end and asked for 268 GB.
+TEST_F(MatFile, VariableEndingBeforeItsDimensionsIsAnError) {
+  std::string s = mat(8, 1, 6);
+  // Shrink the variable's declared size to its flags alone (the bytes after it stay).
+  const uint32_t flags_only = 16;
+  std::memcpy(s.data() + 128 + 4, &flags_only, 4);
+  write(s);
+  footnav::io::ReadOptions o;
+  o.format = "pyshoe-mat";
+  auto r = footnav::io::read_recording(path_, o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("ends before its array flags, dimensions and name"), std::string::npos)
+      << r.error().to_string();
+}
+
 TEST_F(MatFile, SoundStructurePassesTheCheck) {
   write(mat(8, 1, 1));  // 1 x 1: structurally fine, then refused by the reader for its shape
   footnav::io::ReadOptions o;
