@@ -59,7 +59,8 @@ TEST(ReplayBounds, EskfHoldsTheBoundsItMeets) {
   // Beyond the paper: closed loop within 0.2 % and 0.15 m in 3D.
   expect_at_most(t, "xio-long-walk", "return_error_pct", 0.2);
   expect_at_most(t, "xio-long-walk", "return_error_3d_m", 0.15);
-  for (const char* id : {"microstrain-31", "microstrain-17", "xsens-1-1-left", "xsens-1-1-right"})
+  for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
+                         "xsens-1-1-right"})
     expect_strides_exact(t, id);
   expect_height_sign(t, "gaitmap-stairs-up-left", +1);
   expect_height_sign(t, "gaitmap-stairs-up-right", +1);

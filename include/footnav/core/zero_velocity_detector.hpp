@@ -54,7 +54,7 @@ struct ZeroVelocityDetectorSettings {
   real threshold_min = real(8);          ///< T units: never below (the noise floor's tail)
   real threshold_max = real(3000);       ///< T units: never above (a slow swing stays a swing)
   real hysteresis_ratio = real(2.0);     ///< stance ends above thr * ratio
-  real min_stance_s = real(0.02);        ///< s the raw decision must hold before a stance begins
+  real min_stance_s = real(0.01);        ///< s the raw decision must hold before a stance begins
   real min_swing_s = real(0.3);          ///< s: shorter swings are flagged short (not a step; a walking swing lasts >= 0.35 s)
 };
 
