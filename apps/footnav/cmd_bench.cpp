@@ -235,7 +235,7 @@ int run_bench(const BenchArgs& a) {
     if (int st = run_memory(a, &doc); st != 0) return st;
   } else {
     double sink = 0;  // keeps the optimiser from dropping the loops
-    const std::vector<core::ImuSample> w = walk(120, kRate_hz);
+    std::vector<core::ImuSample> w = walk(120, kRate_hz);
     if (w.empty()) {
       print_error("the simulator produced no samples");
       return 1;
@@ -275,7 +275,7 @@ int run_bench(const BenchArgs& a) {
 
     WorkFolder dir(a.keep_dir);
     // Readers and writers on ten minutes of walk.
-    const std::vector<core::ImuSample> ten = walk(600, kRate_hz);
+    std::vector<core::ImuSample> ten = walk(600, kRate_hz);
     const std::string csv = (dir.path / "walk-10min.csv").string();
     const double write_s = fastest_s(t, [&] { (void)io::write_recording_csv(csv, ten, kRate_hz); });
     const double csv_mb = double(fs::file_size(csv)) / 1e6;
@@ -288,7 +288,7 @@ int run_bench(const BenchArgs& a) {
       print_error("footnav-csv round trip lost samples");
       return 1;
     }
-    const pipeline::TrackResult tracked = pipeline::track(ten, {});
+    pipeline::TrackResult tracked = pipeline::track(ten, {});
     const std::string traj = (dir.path / "trajectory-10min.csv").string();
     const double traj_write_s = fastest_s(t, [&] { (void)io::write_trajectory_csv(traj, tracked.poses); });
     const double traj_mb = double(fs::file_size(traj)) / 1e6;
@@ -304,7 +304,12 @@ int run_bench(const BenchArgs& a) {
     fmt::print("write footnav-csv       {:>12.1f} MB/s  {:>12.0f} samples/s\n", csv_mb / write_s, double(ten.size()) / write_s);
     fmt::print("write trajectory-csv    {:>12.1f} MB/s  {:>12.0f} samples/s\n", traj_mb / traj_write_s, double(ten.size()) / traj_write_s);
 
-    // End to end: a child `footnav track` on the one-hour file, file to trajectory file.
+    // End to end: a child `footnav track` on the one-hour file, file to trajectory file. The
+    // walks above are let go first: a forked child's peak memory starts from this process's.
+    std::vector<core::ImuSample>().swap(w);
+    std::vector<core::ImuSample>().swap(ten);
+    tracked = pipeline::TrackResult();
+    recorded = pipeline::RtsSmoother();
     const std::string hour = (dir.path / "walk-1h-400hz.csv").string();
     if (auto st = write_long_walk(hour, 1, kRate_hz); !st.ok()) {
       print_error(st.error().to_string());

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <exception>
+#include <filesystem>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -53,10 +56,22 @@ ManifestResults run_manifest_with(
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t threads = std::min<std::size_t>(jobs, n);
 
-  // Each worker takes the next recording index and writes only that slot.
+  // Largest files first (their cost is about their size), so that no long recording starts
+  // last while the other threads idle. Each worker takes the next one and writes only its
+  // slot: the results do not depend on the order or the number of threads.
+  std::vector<std::size_t> order(n);
+  std::vector<std::uintmax_t> size(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    order[i] = i;
+    std::error_code ec;
+    size[i] = std::filesystem::file_size(manifest.recordings[i].path, ec);
+    if (ec) size[i] = 0;
+  }
+  std::stable_sort(order.begin(), order.end(), [&size](std::size_t a, std::size_t b) { return size[a] > size[b]; });
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
+    for (std::size_t k = next++; k < n; k = next++) {
+      const std::size_t i = order[k];
       const RecordingEntry& entry = manifest.recordings[i];
       try {
         results.recordings[i] = evaluate(entry);
