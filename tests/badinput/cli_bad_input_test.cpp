@@ -156,6 +156,23 @@ TEST_F(BadInput, TimeGoesBackwards) {
   expect_refused(track(p + " " + outputs()), p, 12, "time goes backwards");
 }
 
+// track streams, so by line 30 002 it has written most of the trajectory into its temporary:
+// the error must remove it and leave the old outputs as they were.
+TEST_F(BadInput, LateErrorLeavesTheOldOutputs) {
+  const auto p = write("late.csv", std::string(kHeader) + rows(30000) + rows(3, 100));
+  const std::string old_traj = "an older trajectory\n";
+  std::ofstream(out("traj.csv")) << old_traj;
+  const CliRun r = track(p + " -o " + out("traj.csv") + " --steps " + out("steps.csv"));
+  EXPECT_NE(r.status, 0);
+  ASSERT_EQ(r.err_lines.size(), 1u) << r.err;
+  EXPECT_NE(r.err_lines[0].find(p + ":30002"), std::string::npos) << r.err;
+  EXPECT_NE(r.err_lines[0].find("time goes backwards"), std::string::npos) << r.err;
+  EXPECT_EQ(files_in_out(), 1u) << "a temporary or a new output was left behind";
+  std::ifstream in(out("traj.csv"));
+  const std::string now((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(now, old_traj);
+}
+
 TEST_F(BadInput, HugeSingleLine) {
   // 8 MB in one line of garbage, as a corrupted log can hold: one short error, not the line.
   std::string huge = "0.01,";
