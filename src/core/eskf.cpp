@@ -166,21 +166,16 @@ bool Eskf::update_scalar(const EskfVector& h, real residual, real noise_var) {
   }
   real S = noise_var;
   for (int i = 0; i < kEskfStates; ++i) S += h.a[i][0] * Ph.a[i][0];
-  if (!(S > real(0)) || !std::isfinite(S)) return false;
-  EskfVector K, dx;
-  for (int i = 0; i < kEskfStates; ++i) {
-    K.a[i][0] = Ph.a[i][0] / S;
-    dx.a[i][0] = K.a[i][0] * residual;
-  }
-  subtract_gain_product<1>(K, Ph, &P_);
-  inject(dx);
-  return true;
+  return update_scalar_with(Ph, S, residual);
 }
 
 bool Eskf::update_state(int index, real residual, real noise_var) {
   EskfVector Ph;  // P h^T: the column at index
   for (int i = 0; i < kEskfStates; ++i) Ph.a[i][0] = P_.a[i][index];
-  const real S = Ph.a[index][0] + noise_var;
+  return update_scalar_with(Ph, Ph.a[index][0] + noise_var, residual);
+}
+
+bool Eskf::update_scalar_with(const EskfVector& Ph, real S, real residual) {
   if (!(S > real(0)) || !std::isfinite(S)) return false;
   EskfVector K, dx;
   for (int i = 0; i < kEskfStates; ++i) {

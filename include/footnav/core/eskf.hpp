@@ -91,6 +91,8 @@ class Eskf {
 
  private:
   void inject(const EskfVector& dx);
+  /// The scalar update given P h^T and the innovation variance S = h P h^T + R.
+  bool update_scalar_with(const EskfVector& Ph, real S, real residual);
 
   EskfSettings settings_;
   Vec3 p_w_, v_w_, ba_, bg_;
