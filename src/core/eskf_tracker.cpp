@@ -50,7 +50,7 @@ void EskfTracker::reset() {
 
 void EskfTracker::initialise() {
   const Vec3 a = init_accel_sum_ / real(init_count_);
-  const Vec3 w = init_gyro_sum_ / real(init_count_);
+  const Vec3 w = settings_.init_gyro_bias_from_stillness ? init_gyro_sum_ / real(init_count_) : Vec3{};
   filter_.reset(attitude_from_gravity(a), w);
   diag_.initialised = true;
   level_ref_valid_ = true;
@@ -62,8 +62,11 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
   const EskfTrackerSettings& st = settings_;
   // Per-sample variances scaled by reference_dt / dt: the same information per second of stance.
   const real scale = st.reference_dt_s / (dt_s > real(1e-6) ? dt_s : real(1e-6));
+  const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   const real vv = st.zupt_velocity_std_mps * st.zupt_velocity_std_mps * scale;
-  if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
+  if (!st.zupt_in_hysteresis_band && zd.statistic >= zd.threshold) {
+    ++diag_.hysteresis_samples;
+  } else if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
     ++diag_.zupts;
   } else {
     ++faults_.rejected_updates;
@@ -73,7 +76,6 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
     if (!filter_.update_block(kEskfBg, s.gyro_b - filter_.gyro_bias_b(), {vw, vw, vw}))
       ++faults_.rejected_updates;
   }
-  const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   if (st.use_yaw_rate_update && zd.statistic < st.yaw_rate_gate * zd.threshold) {
     // z = 0 = (R (gyro - bg))_z. With R_true = Exp(dtheta) R: d/d dtheta = [u_y, -u_x, 0]
     // (u = R w), d/d dbg = -(row z of R).

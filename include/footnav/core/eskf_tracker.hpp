@@ -22,6 +22,11 @@ struct EskfTrackerSettings {
   ZeroVelocityDetectorSettings detector;
   real reference_dt_s = real(0.01);          ///< s: the update noises below are per sample at this interval
   real zupt_velocity_std_mps = real(0.015);  ///< m/s per sample at reference_dt_s (OpenShoe: 0.01)
+  /// ZUPT also where the detector keeps the stance by its hysteresis alone (threshold < T <
+  /// threshold * hysteresis_ratio). Off: that band is there so a stance is not cut in two, but
+  /// the foot in it is often already rolling off; trusting it as zero velocity cost up to 20 %
+  /// of the error on the real recordings.
+  bool zupt_in_hysteresis_band = false;
   /// Zero angular rate update in stance. Off: a walking foot rolls heel to toe during stance
   /// (up to ~1 rad/s), and the ZARU then turns that rotation into gyro bias (on the real
   /// recordings it multiplied the closed-loop errors by 10 to 60).
@@ -38,7 +43,12 @@ struct EskfTrackerSettings {
   real level_step_max_m = real(0.1);         ///< m: |height change| of a level step (a stair is >= 0.15 m)
   real level_height_std_m = real(0.01);      ///< m per sample at reference_dt_s
   real min_step_length_m = real(0);          ///< m: a swing moving the foot less (horizontally) is not a step
-  real init_duration_s = real(0.5);          ///< s of stillness averaged for attitude and gyro bias
+  real init_duration_s = real(0.5);          ///< s of stillness averaged for the initial attitude
+  /// Start the gyro bias at the start-up stillness's mean rate. Off: a standing foot is not a
+  /// still sensor. On the slow Vicon walk the start-up mean is 0.019 rad/s about z (the foot
+  /// settling); taken as bias it turns the walk by 35 degrees in 37 s. Started from zero, the
+  /// filter's bias states estimate the observable axes; the vertical one stays at zero.
+  bool init_gyro_bias_from_stillness = false;
   real init_min_duration_s = real(0.1);      ///< s: initialise with less if the walk starts sooner
   real max_dt_s = real(0.1);                 ///< s: a longer interval is a gap (counted, then bridged)
 };
@@ -62,6 +72,7 @@ struct EskfTrackerOutput {
 struct EskfTrackerDiagnostics {
   bool initialised = false;
   uint32_t zupts = 0;         ///< zero-velocity updates applied
+  uint32_t hysteresis_samples = 0;  ///< stance samples in the hysteresis band (no ZUPT)
   uint32_t level_aids = 0;    ///< height pseudo-measurements applied
   uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
   uint32_t short_swings = 0;  ///< swings shorter than min_swing_s (not steps)
