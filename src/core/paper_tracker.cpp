@@ -89,7 +89,7 @@ bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   const real n = init_count_ > 0 ? real(init_count_) : real(1);
   const bool averaged = init_count_ > 0 && !give_up;
   const Vec3 accel = averaged ? init_accel_sum_ / n : s.accel_b;
-  Vec3 gyro_bias = averaged ? init_gyro_sum_ / n : Vec3{};
+  Vec3 gyro_bias = averaged && settings_.init_gyro_bias_from_stillness ? init_gyro_sum_ / n : Vec3{};
   // The same bound as the AHRS's own bias estimate: a "still" average polluted by spikes
   // must not leave a bias that makes every later rest look like motion.
   const real max_bias = settings_.ahrs.max_bias_rad_s;

@@ -91,6 +91,22 @@ TEST(ReplayBounds, PaperHoldsTheBoundsItMeets) {
   expect_height_sign(t, "gaitmap-stairs-up-right", +1);
   expect_height_sign(t, "gaitmap-stairs-down-left", -1);
   expect_height_sign(t, "gaitmap-stairs-down-right", -1);
+  expect_at_most(t, "openshoe-44", "return_error_pct", 0.5);
+  // Regression guard short of the bound (measured 0.241 m): the walk that broke when the gyro
+  // bias started at the start-up mean (306 m).
+  expect_at_most(t, "gaitmap-walk-left", "armse_2d_m", 0.5);
+}
+
+TEST(ReplayBounds, PaperAdaptiveHoldsTheBoundsItMeets) {
+  Table t;
+  if (!run("paper-adaptive", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
+  for (const char* id : {"xio-long-walk", "openshoe-44"}) expect_at_most(t, id, "return_error_pct", 0.5);
+  expect_strides_exact(t, "microstrain-17");
+  expect_strides_exact(t, "microstrain-34");
+  expect_height_sign(t, "gaitmap-stairs-up-left", +1);
+  expect_height_sign(t, "gaitmap-stairs-up-right", +1);
+  expect_height_sign(t, "gaitmap-stairs-down-left", -1);
+  expect_height_sign(t, "gaitmap-stairs-down-right", -1);
 }
 
 }  // namespace

@@ -36,8 +36,13 @@ struct PaperTrackerSettings {
   HeightCompensatorSettings height;
   MagCalibration mag_calibration;      ///< Eq. (1, 2), identity when not calibrated
   bool use_magnetometer = true;        ///< false: heading from the gyro alone
-  /// s of stillness averaged to initialise attitude and gyro bias (start-up calibration).
+  /// s of stillness averaged to initialise the attitude (start-up calibration).
   real init_duration_s = real(1.0);
+  /// Start the gyro bias at the start-up stillness's mean rate. Off: a standing foot is not a
+  /// still sensor (it settles, sways), and that mean taken as bias turned whole walks (the
+  /// slow Vicon walk: ARMSE 0.46 m against 0.21 m from zero) and made every later rest look
+  /// like motion (gaitmap's walk: 306 m). The AHRS's integral term estimates the bias in stance.
+  bool init_gyro_bias_from_stillness = false;
   real init_min_duration_s = real(0.2);  ///< s: initialise with less if the walk starts sooner
   real max_dt_s = real(0.1);           ///< s: a longer interval is a gap (counted, then bridged)
   // Input checks (docs/errors.md). A reading beyond the limit is not a measurement: skipped.
