@@ -64,8 +64,8 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
   const real scale = st.reference_dt_s / (dt_s > real(1e-6) ? dt_s : real(1e-6));
   const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   const real vv = st.zupt_velocity_std_mps * st.zupt_velocity_std_mps * scale;
-  if (!st.zupt_in_hysteresis_band && zd.statistic >= zd.threshold) {
-    ++diag_.hysteresis_samples;
+  if (zd.statistic >= st.zupt_threshold_ratio * zd.threshold) {
+    ++diag_.stance_without_zupt;
   } else if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
     ++diag_.zupts;
   } else {

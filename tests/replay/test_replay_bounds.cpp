@@ -56,10 +56,12 @@ void expect_height_sign(const Table& t, const std::string& id, double sign) {
 TEST(ReplayBounds, EskfHoldsTheBoundsItMeets) {
   Table t;
   if (!run("eskf", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
-  // Beyond the paper: closed loop within 0.2 % and 0.15 m in 3D, Vicon run within pyshoe's
-  // per-trial optimum.
-  expect_at_most(t, "openshoe-44", "return_error_pct", 0.2);
-  expect_at_most(t, "xio-short-walk", "return_error_3d_m", 0.15);
+  // Beyond the paper: every closed loop within 0.2 % and 0.15 m in 3D, the Vicon run within
+  // pyshoe's per-trial optimum.
+  for (const char* id : {"xio-long-walk", "xio-short-walk", "openshoe-44"}) {
+    expect_at_most(t, id, "return_error_pct", 0.2);
+    expect_at_most(t, id, "return_error_3d_m", 0.15);
+  }
   expect_at_most(t, "vicon-2017-11-27-11-11-24", "armse_2d_m", 0.035);
   for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
                          "xsens-1-1-right"})
@@ -69,12 +71,9 @@ TEST(ReplayBounds, EskfHoldsTheBoundsItMeets) {
   expect_height_sign(t, "gaitmap-stairs-down-left", -1);
   expect_height_sign(t, "gaitmap-stairs-down-right", -1);
   // Real recordings (paper-chain bounds), met by the ESKF too.
-  for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-27-11-11-24"})
+  for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-22-11-50-42",
+                         "vicon-2017-11-27-11-11-24"})
     expect_at_most(t, id, "armse_2d_m", 0.10);
-  // Regression guards short of the bounds (measured 0.121 m and 0.220 m).
-  expect_at_most(t, "vicon-2017-11-22-11-50-42", "armse_2d_m", 0.13);
-  for (const char* id : {"xio-long-walk", "xio-short-walk"})
-    expect_at_most(t, id, "return_error_pct", 0.5);
   expect_at_most(t, "microstrain-34", "footprint_rmse_m", 0.25);
   expect_at_most(t, "microstrain-17", "footprint_rmse_m", 0.25);
   const double d34 = metric(t, "microstrain-34", "strides_detected");

@@ -32,7 +32,7 @@ using EskfVector = Matrix<kEskfStates, 1>;
 enum EskfBlock : int { kEskfP = 0, kEskfV = 3, kEskfTheta = 6, kEskfBa = 9, kEskfBg = 12 };
 
 struct EskfSettings {
-  real accel_noise_density = real(0.12);     ///< m/s^2/sqrt(Hz): white specific-force noise, inflated for impacts
+  real accel_noise_density = real(0.2);      ///< m/s^2/sqrt(Hz): white specific-force noise, inflated for impacts
   real gyro_noise_density = real(1.5e-3);    ///< rad/s/sqrt(Hz): white angular-rate noise
   real accel_bias_walk = real(1.0e-3);       ///< m/s^3/sqrt(Hz): accelerometer bias random walk
   real gyro_bias_walk = real(2.0e-5);        ///< rad/s^2/sqrt(Hz): gyro bias random walk

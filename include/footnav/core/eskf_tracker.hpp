@@ -22,11 +22,12 @@ struct EskfTrackerSettings {
   ZeroVelocityDetectorSettings detector;
   real reference_dt_s = real(0.01);          ///< s: the update noises below are per sample at this interval
   real zupt_velocity_std_mps = real(0.015);  ///< m/s per sample at reference_dt_s (OpenShoe: 0.01)
-  /// ZUPT also where the detector keeps the stance by its hysteresis alone (threshold < T <
-  /// threshold * hysteresis_ratio). Off: that band is there so a stance is not cut in two, but
-  /// the foot in it is often already rolling off; trusting it as zero velocity cost up to 20 %
-  /// of the error on the real recordings.
-  bool zupt_in_hysteresis_band = false;
+  /// ZUPT only on the stance samples whose statistic is below this fraction of the detector's
+  /// threshold. The stance itself (step segmentation) runs up to threshold * hysteresis_ratio so
+  /// that a stance is not cut in two; but towards both of its ends the foot is already rolling,
+  /// and trusting those samples as zero velocity was the largest error source on the real
+  /// recordings (docs/eskf.md gives the scan).
+  real zupt_threshold_ratio = real(0.65);
   /// Zero angular rate update in stance. Off: a walking foot rolls heel to toe during stance
   /// (up to ~1 rad/s), and the ZARU then turns that rotation into gyro bias (on the real
   /// recordings it multiplied the closed-loop errors by 10 to 60).
@@ -72,7 +73,7 @@ struct EskfTrackerOutput {
 struct EskfTrackerDiagnostics {
   bool initialised = false;
   uint32_t zupts = 0;         ///< zero-velocity updates applied
-  uint32_t hysteresis_samples = 0;  ///< stance samples in the hysteresis band (no ZUPT)
+  uint32_t stance_without_zupt = 0;  ///< stance samples above zupt_threshold_ratio * threshold
   uint32_t level_aids = 0;    ///< height pseudo-measurements applied
   uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
   uint32_t short_swings = 0;  ///< swings shorter than min_swing_s (not steps)
