@@ -137,8 +137,8 @@ class Tracker {
       }
       step_ended = out.step_ended;
       step = out.step;
-      if (step_ended && keep_history_) {
-        // The step's provisional poses become final (as pipeline::track does).
+      if (out.swing_ended && keep_history_) {
+        // The swing's provisional poses become final (as pipeline::track does).
         core::StepCorrector corrector;
         corrector.begin(out.correction);
         const size_t first = size_t(step.first_sample);

@@ -135,7 +135,7 @@ bool PaperTracker::compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w) 
   return disturbed;
 }
 
-StepEvent PaperTracker::finish_step(double t_s, StepCorrection* correction) {
+StepEvent PaperTracker::finish_step(double t_s, bool counted, StepCorrection* correction) {
   const Vec3 e_v = zupt_.velocity_w();
   const auto& hs = height_.settings();
   int s = 0;
@@ -149,7 +149,7 @@ StepEvent PaperTracker::finish_step(double t_s, StepCorrection* correction) {
   const Vec3 p_end = step_start_w_ + zupt_.corrected_displacement(c);
 
   StepEvent ev;
-  ev.index = ++steps_;
+  ev.index = counted ? ++steps_ : steps_;
   ev.t_start_s = step_start_t_s_;
   ev.t_end_s = t_s;
   ev.first_sample = step_first_sample_;
@@ -260,7 +260,9 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   // Recovery: at rest by the acceleration norm yet "moving" by the world-frame test means
   // the attitude is wrong (gravity not where it points), and the accelerometer is fused only
   // in stance, so it would stay wrong. Re-level from gravity, keep the heading, end the swing.
-  if (dt > 0) {
+  // The adaptive detector's statistic does not depend on the attitude: no recovery there (it
+  // would only cut a slow foot's swing and count a step).
+  if (dt > 0 && !settings_.adaptive_stance) {
     const bool at_rest = init_detector_.update(Vec3{0, 0, s.accel_b.norm()}, s.gyro_b, dt);
     norm_still_s_ = at_rest ? norm_still_s_ + dt : 0;
     if (norm_still_s_ >= settings_.relevel_after_s && !in_stance()) {
@@ -330,8 +332,12 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   } else {
     if (in_swing_) {
       in_swing_ = false;
-      out.step = finish_step(s.t_s, &out.correction);
-      out.step_ended = true;
+      // A swing too short to be a step (a shuffle, a stance cut in two) still moves the foot.
+      const bool counted = !(settings_.adaptive_stance && zv_.diagnostics().short_swing);
+      if (!counted) ++diag_.short_swings;
+      out.step = finish_step(s.t_s, counted, &out.correction);
+      out.swing_ended = true;
+      out.step_ended = counted;
     }
     pose.p_w = p_w_;
     pose.v_w = Vec3{};

@@ -154,8 +154,8 @@ struct StreamTracker::Impl {
                                 paper_uses_mag && s.has_mag && d.initialised});
     }
     pending.push_back({out.pose, out.dt_s, out.pose_final});
-    if (out.step_ended) {
-      // Make the step's provisional poses final (the core emits the correction once).
+    if (out.swing_ended) {
+      // Make the swing's provisional poses final (the core emits the correction once).
       core::StepCorrector corrector;
       corrector.begin(out.correction);
       const uint64_t first = out.step.first_sample;
@@ -169,7 +169,7 @@ struct StreamTracker::Impl {
         e.pose.p_w = start + rel;
         e.final = true;
       }
-      emit_step(out.step);
+      if (out.step_ended) emit_step(out.step);
     }
     while (!pending.empty() && pending.front().final) {
       emit_pose(pending_first++, pending.front().pose);

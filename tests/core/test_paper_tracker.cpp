@@ -132,3 +132,35 @@ TEST(PaperTracker, WithoutMagnetometerHeadingComesFromTheGyro) {
   for (int i = 0; i < 500; ++i) out = tr.push(still_sample(i * 0.01, n, Quat::from_euler({0, 0, 1.0})));
   EXPECT_NEAR(out.pose.q_b_to_w.to_euler().yaw, 0.0, 0.01);  // yaw starts at 0 without a compass
 }
+
+TEST(PaperTracker, AdaptiveStanceShortSwingMovesTheFootButIsNoStep) {
+  PaperTrackerSettings st;
+  st.adaptive_stance = true;
+  PaperTracker tr(st);
+  Noise n;
+  const Quat level;
+  double t = 0;
+  const double dt = 0.005;
+  for (int i = 0; i < 400; ++i, t += dt) tr.push(still_sample(t, n, level));
+  // A 0.1 s twitch (shorter than min_swing_s = 0.3 s): forward push and back, 2 cm net.
+  const int T = 20;
+  for (int k = 0; k < T; ++k, t += dt) {
+    ImuSample s = still_sample(t, n, level);
+    s.accel_b.x += 0.02 * 2 * M_PI / (0.1 * 0.1) * std::sin(2 * M_PI * k / T);
+    s.gyro_b.x += k < T / 2 ? 2.0 : -2.0;
+    tr.push(s);
+  }
+  bool swing_ended = false, step_ended = false;
+  TrackerOutput out;
+  for (int i = 0; i < 200; ++i, t += dt) {
+    out = tr.push(still_sample(t, n, level));
+    swing_ended = swing_ended || out.swing_ended;
+    step_ended = step_ended || out.step_ended;
+    if (out.swing_ended) break;
+  }
+  EXPECT_TRUE(swing_ended);
+  EXPECT_FALSE(step_ended);
+  EXPECT_EQ(tr.steps(), 0u);
+  EXPECT_EQ(tr.diagnostics().short_swings, 1u);
+  EXPECT_GT(out.pose.p_w.x, 0.005);  // the twitch's displacement is kept
+}

@@ -100,8 +100,10 @@ TEST(ReplayBounds, PaperAdaptiveHoldsTheBoundsItMeets) {
   Table t;
   if (!run("paper-adaptive", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
   for (const char* id : {"xio-long-walk", "openshoe-44"}) expect_at_most(t, id, "return_error_pct", 0.5);
-  expect_strides_exact(t, "microstrain-17");
-  expect_strides_exact(t, "microstrain-34");
+  expect_at_most(t, "vicon-2017-11-22-11-22-03", "armse_2d_m", 0.10);
+  for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
+                         "xsens-1-1-right"})
+    expect_strides_exact(t, id);
   expect_height_sign(t, "gaitmap-stairs-up-left", +1);
   expect_height_sign(t, "gaitmap-stairs-up-right", +1);
   expect_height_sign(t, "gaitmap-stairs-down-left", -1);

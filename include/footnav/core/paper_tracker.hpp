@@ -78,8 +78,12 @@ struct TrackerFaults {
 struct TrackerOutput {
   Pose pose;                 ///< the pose of this sample
   bool pose_final = true;    ///< false during a swing (wait for the step's correction)
+  /// A swing ended at this sample: replay `correction` on its provisional poses (samples
+  /// step.first_sample .. + step.samples). It is a step (step_ended) unless the adaptive
+  /// detector found it shorter than min_swing_s: then it moves the foot but counts no step.
+  bool swing_ended = false;
   bool step_ended = false;   ///< a step was finalised at this sample
-  StepEvent step;            ///< valid when step_ended
+  StepEvent step;            ///< valid when swing_ended
   StepCorrection correction; ///< replay on the step's provisional poses (StepCorrector)
   real dt_s = 0;             ///< s: the interval this sample was integrated over
 };
@@ -91,6 +95,7 @@ struct PaperTrackerDiagnostics {
   real fused_heading_rad = 0;    ///< h of Eq. (7)
   uint32_t timed_fusions = 0;
   uint32_t compass_disturbed = 0;  ///< compass samples refused by the disturbance gate
+  uint32_t short_swings = 0;       ///< swings shorter than min_swing_s (adaptive stance): not steps
   GaitDiagnostics gait;
   HeadingFusionDiagnostics heading;
 };
@@ -113,7 +118,7 @@ class PaperTracker {
   bool initialise_from_stillness(const ImuSample& s, real dt_s);
   Quat navigation_attitude() const;
   bool compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w);
-  StepEvent finish_step(double t_s, StepCorrection* correction);
+  StepEvent finish_step(double t_s, bool counted, StepCorrection* correction);
   bool in_stance() const { return settings_.adaptive_stance ? zv_.stance() : gait_.stance(); }
 
   PaperTrackerSettings settings_;
