@@ -146,7 +146,13 @@ StepEvent PaperTracker::finish_step(double t_s, bool counted, StepCorrection* co
   }
   StepCorrection c = zupt_.correction(settings_.zupt.b, b_z);  // Eq. (12)
   if (hs.enabled && s == 0) c.z_detrend_m = zupt_.corrected_displacement(c).z;  // level: dz = 0
-  const Vec3 p_end = step_start_w_ + zupt_.corrected_displacement(c);
+  const Vec3 moved = zupt_.corrected_displacement(c);
+  const Vec3 p_end = step_start_w_ + moved;
+  if (settings_.adaptive_stance &&
+      std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m) {
+    if (counted) ++diag_.short_swings;
+    counted = false;
+  }
 
   StepEvent ev;
   ev.index = counted ? ++steps_ : steps_;
@@ -334,10 +340,11 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
       in_swing_ = false;
       // A swing too short to be a step (a shuffle, a stance cut in two) still moves the foot.
       const bool counted = !(settings_.adaptive_stance && zv_.diagnostics().short_swing);
+      const uint32_t steps_before = steps_;
       if (!counted) ++diag_.short_swings;
       out.step = finish_step(s.t_s, counted, &out.correction);
       out.swing_ended = true;
-      out.step_ended = counted;
+      out.step_ended = out.step.index > steps_before;
     }
     pose.p_w = p_w_;
     pose.v_w = Vec3{};

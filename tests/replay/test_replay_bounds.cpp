@@ -99,8 +99,10 @@ TEST(ReplayBounds, PaperHoldsTheBoundsItMeets) {
 TEST(ReplayBounds, PaperAdaptiveHoldsTheBoundsItMeets) {
   Table t;
   if (!run("paper-adaptive", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
-  for (const char* id : {"xio-long-walk", "openshoe-44"}) expect_at_most(t, id, "return_error_pct", 0.5);
+  for (const char* id : {"xio-long-walk", "xio-short-walk", "openshoe-44"})
+    expect_at_most(t, id, "return_error_pct", 0.5);
   expect_at_most(t, "vicon-2017-11-22-11-22-03", "armse_2d_m", 0.10);
+  expect_at_most(t, "microstrain-17", "footprint_rmse_m", 0.25);
   for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
                          "xsens-1-1-right"})
     expect_strides_exact(t, id);

@@ -31,7 +31,20 @@ struct PaperTrackerSettings {
   /// detector of zero_velocity_detector.hpp instead of Eq. (9-11), whose fixed thresholds fail
   /// on running and crawling. The rest of the chain is the paper's. false: the pure paper.
   bool adaptive_stance = false;
-  ZeroVelocityDetectorSettings stance_detector;
+  ZeroVelocityDetectorSettings stance_detector = adaptive_stance_detector();
+  /// m, adaptive stance only: a swing that moves the foot less than this (horizontally, after
+  /// Eq. 12) is no step: a shuffle or a fidget while standing. It still moves the foot.
+  real min_step_length_m = real(0.1);
+
+  /// The adaptive stance detector as the paper's chain uses it: no hysteresis. The chain's
+  /// Eq. (12) integrates from the stance's end, so a stance held by hysteresis alone while the
+  /// foot already rolls off loses the start of the swing (Vicon walk ARMSE 0.059 -> 0.053 m,
+  /// xio-short 0.52 % -> 0.23 %); the duration and step-length rules keep the step count.
+  static ZeroVelocityDetectorSettings adaptive_stance_detector() {
+    ZeroVelocityDetectorSettings s;
+    s.hysteresis_ratio = real(1);
+    return s;
+  }
   ZuptSmootherSettings zupt;
   HeightCompensatorSettings height;
   MagCalibration mag_calibration;      ///< Eq. (1, 2), identity when not calibrated
