@@ -9,7 +9,7 @@ namespace footnav::core {
 
 PaperTracker::PaperTracker(const PaperTrackerSettings& settings)
     : settings_(settings),
-      ahrs_(settings.ahrs),
+      ahrs_(settings.effective_ahrs()),
       heading_(settings.heading),
       gait_(settings.gait),
       zv_(settings.stance_detector),

@@ -101,7 +101,8 @@ TEST(ReplayBounds, PaperAdaptiveHoldsTheBoundsItMeets) {
   if (!run("paper-adaptive", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
   for (const char* id : {"xio-long-walk", "xio-short-walk", "openshoe-44"})
     expect_at_most(t, id, "return_error_pct", 0.5);
-  expect_at_most(t, "vicon-2017-11-22-11-22-03", "armse_2d_m", 0.10);
+  for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-27-11-11-24"})
+    expect_at_most(t, id, "armse_2d_m", 0.10);
   expect_at_most(t, "microstrain-17", "footprint_rmse_m", 0.25);
   for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
                          "xsens-1-1-right"})

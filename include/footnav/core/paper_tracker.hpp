@@ -35,11 +35,22 @@ struct PaperTrackerSettings {
   /// m, adaptive stance only: a swing that moves the foot less than this (horizontally, after
   /// Eq. 12) is no step: a shuffle or a fidget while standing. It still moves the foot.
   real min_step_length_m = real(0.1);
+  /// m/s^2, adaptive stance only: the AHRS's accelerometer gate (ahrs.accel_norm_tolerance_mps2
+  /// otherwise). The adaptive detector already asks for a quiet foot; the 1 m/s^2 gate on top
+  /// refused most of a run's short stances (Vicon run ARMSE 0.137 m; 0.081 m with 3, the other
+  /// recordings within 0.01).
+  real adaptive_accel_norm_tolerance_mps2 = real(3.0);
 
   /// The adaptive stance detector as the paper's chain uses it: no hysteresis. The chain's
   /// Eq. (12) integrates from the stance's end, so a stance held by hysteresis alone while the
   /// foot already rolls off loses the start of the swing (Vicon walk ARMSE 0.059 -> 0.053 m,
   /// xio-short 0.52 % -> 0.23 %); the duration and step-length rules keep the step count.
+  /// The AHRS settings the tracker runs with (the adaptive gate applied).
+  AhrsSettings effective_ahrs() const {
+    AhrsSettings a = ahrs;
+    if (adaptive_stance) a.accel_norm_tolerance_mps2 = adaptive_accel_norm_tolerance_mps2;
+    return a;
+  }
   static ZeroVelocityDetectorSettings adaptive_stance_detector() {
     ZeroVelocityDetectorSettings s;
     s.hysteresis_ratio = real(1);
