@@ -60,7 +60,10 @@ Quat PaperTracker::navigation_attitude() const {
 
 bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   // Stillness before the attitude is known: (|a| - g)^2 stands in for the world-frame term.
-  const bool still = init_detector_.update(Vec3{0, 0, s.accel_b.norm()}, s.gyro_b, dt_s);
+  // With adaptive stance its own detector decides (and runs warm from the first sample): the
+  // low-passed fixed-threshold test notices a slow walk's first swing late.
+  const bool still = settings_.adaptive_stance ? zv_.update(s.accel_b, s.gyro_b, dt_s)
+                                               : init_detector_.update(Vec3{0, 0, s.accel_b.norm()}, s.gyro_b, dt_s);
   const bool mag_ok = settings_.use_magnetometer && s.has_mag && s.mag_b.is_finite();
   if (still) {
     init_accel_sum_ += s.accel_b;

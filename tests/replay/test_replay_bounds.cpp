@@ -103,6 +103,9 @@ TEST(ReplayBounds, PaperAdaptiveHoldsTheBoundsItMeets) {
     expect_at_most(t, id, "return_error_pct", 0.5);
   for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-27-11-11-24"})
     expect_at_most(t, id, "armse_2d_m", 0.10);
+  // Regression guard short of the bound (measured 0.101 m; 0.251 m when the start-up stillness
+  // was judged by the paper's low-passed test, which noticed the first swing late).
+  expect_at_most(t, "vicon-2017-11-22-11-50-42", "armse_2d_m", 0.13);
   expect_at_most(t, "microstrain-17", "footprint_rmse_m", 0.25);
   for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
                          "xsens-1-1-right"})
