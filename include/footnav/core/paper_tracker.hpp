@@ -41,16 +41,16 @@ struct PaperTrackerSettings {
   /// recordings within 0.01).
   real adaptive_accel_norm_tolerance_mps2 = real(3.0);
 
-  /// The adaptive stance detector as the paper's chain uses it: no hysteresis. The chain's
-  /// Eq. (12) integrates from the stance's end, so a stance held by hysteresis alone while the
-  /// foot already rolls off loses the start of the swing (Vicon walk ARMSE 0.059 -> 0.053 m,
-  /// xio-short 0.52 % -> 0.23 %); the duration and step-length rules keep the step count.
   /// The AHRS settings the tracker runs with (the adaptive gate applied).
   AhrsSettings effective_ahrs() const {
     AhrsSettings a = ahrs;
     if (adaptive_stance) a.accel_norm_tolerance_mps2 = adaptive_accel_norm_tolerance_mps2;
     return a;
   }
+  /// The adaptive stance detector as the paper's chain uses it: no hysteresis. The chain's
+  /// Eq. (12) integrates from the stance's end, so a stance held by hysteresis alone while the
+  /// foot already rolls off loses the start of the swing (Vicon walk ARMSE 0.059 -> 0.053 m,
+  /// xio-short 0.52 % -> 0.23 %); the duration and step-length rules keep the step count.
   static ZeroVelocityDetectorSettings adaptive_stance_detector() {
     ZeroVelocityDetectorSettings s;
     s.hysteresis_ratio = real(1);
