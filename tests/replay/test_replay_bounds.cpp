@@ -53,6 +53,17 @@ void expect_height_sign(const Table& t, const std::string& id, double sign) {
   EXPECT_TRUE(dh * sign > 0) << id << ": height change " << dh << " m, expected sign " << sign;
 }
 
+/// Every strides truth exact and all four stair directions right.
+void expect_every_stride_and_stair(const Table& t) {
+  for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
+                         "xsens-1-1-right"})
+    expect_strides_exact(t, id);
+  expect_height_sign(t, "gaitmap-stairs-up-left", +1);
+  expect_height_sign(t, "gaitmap-stairs-up-right", +1);
+  expect_height_sign(t, "gaitmap-stairs-down-left", -1);
+  expect_height_sign(t, "gaitmap-stairs-down-right", -1);
+}
+
 TEST(ReplayBounds, EskfHoldsTheBoundsItMeets) {
   Table t;
   if (!run("eskf", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
@@ -63,13 +74,7 @@ TEST(ReplayBounds, EskfHoldsTheBoundsItMeets) {
     expect_at_most(t, id, "return_error_3d_m", 0.15);
   }
   expect_at_most(t, "vicon-2017-11-27-11-11-24", "armse_2d_m", 0.035);
-  for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
-                         "xsens-1-1-right"})
-    expect_strides_exact(t, id);
-  expect_height_sign(t, "gaitmap-stairs-up-left", +1);
-  expect_height_sign(t, "gaitmap-stairs-up-right", +1);
-  expect_height_sign(t, "gaitmap-stairs-down-left", -1);
-  expect_height_sign(t, "gaitmap-stairs-down-right", -1);
+  expect_every_stride_and_stair(t);
   // Real recordings (paper-chain bounds), met by the ESKF too.
   for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-22-11-50-42",
                          "vicon-2017-11-27-11-11-24"})
@@ -107,13 +112,7 @@ TEST(ReplayBounds, PaperAdaptiveHoldsTheBoundsItMeets) {
   // was judged by the paper's low-passed test, which noticed the first swing late).
   expect_at_most(t, "vicon-2017-11-22-11-50-42", "armse_2d_m", 0.13);
   expect_at_most(t, "microstrain-17", "footprint_rmse_m", 0.25);
-  for (const char* id : {"microstrain-31", "microstrain-17", "microstrain-34", "xsens-1-1-left",
-                         "xsens-1-1-right"})
-    expect_strides_exact(t, id);
-  expect_height_sign(t, "gaitmap-stairs-up-left", +1);
-  expect_height_sign(t, "gaitmap-stairs-up-right", +1);
-  expect_height_sign(t, "gaitmap-stairs-down-left", -1);
-  expect_height_sign(t, "gaitmap-stairs-down-right", -1);
+  expect_every_stride_and_stair(t);
 }
 
 }  // namespace
