@@ -138,7 +138,7 @@ bool PaperTracker::compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w) 
   return disturbed;
 }
 
-StepEvent PaperTracker::finish_step(double t_s, bool counted, StepCorrection* correction) {
+StepEvent PaperTracker::finish_step(double t_s, bool too_brief, StepCorrection* correction) {
   const Vec3 e_v = zupt_.velocity_w();
   const auto& hs = height_.settings();
   int s = 0;
@@ -151,11 +151,11 @@ StepEvent PaperTracker::finish_step(double t_s, bool counted, StepCorrection* co
   if (hs.enabled && s == 0) c.z_detrend_m = zupt_.corrected_displacement(c).z;  // level: dz = 0
   const Vec3 moved = zupt_.corrected_displacement(c);
   const Vec3 p_end = step_start_w_ + moved;
-  if (settings_.adaptive_stance &&
-      std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m) {
-    if (counted) ++diag_.short_swings;
-    counted = false;
-  }
+  // A swing too brief or too short to be a step (a shuffle, a fidget) still moves the foot.
+  const bool too_short = settings_.adaptive_stance &&
+                         std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
+  const bool counted = !too_brief && !too_short;
+  if (!counted) ++diag_.short_swings;
 
   StepEvent ev;
   ev.index = counted ? ++steps_ : steps_;
@@ -341,11 +341,9 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   } else {
     if (in_swing_) {
       in_swing_ = false;
-      // A swing too short to be a step (a shuffle, a stance cut in two) still moves the foot.
-      const bool counted = !(settings_.adaptive_stance && zv_.diagnostics().short_swing);
+      const bool too_brief = settings_.adaptive_stance && zv_.diagnostics().short_swing;
       const uint32_t steps_before = steps_;
-      if (!counted) ++diag_.short_swings;
-      out.step = finish_step(s.t_s, counted, &out.correction);
+      out.step = finish_step(s.t_s, too_brief, &out.correction);
       out.swing_ended = true;
       out.step_ended = out.step.index > steps_before;
     }

@@ -142,7 +142,7 @@ class PaperTracker {
   bool initialise_from_stillness(const ImuSample& s, real dt_s);
   Quat navigation_attitude() const;
   bool compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w);
-  StepEvent finish_step(double t_s, bool counted, StepCorrection* correction);
+  StepEvent finish_step(double t_s, bool too_brief, StepCorrection* correction);
   bool in_stance() const { return settings_.adaptive_stance ? zv_.stance() : gait_.stance(); }
 
   PaperTrackerSettings settings_;
