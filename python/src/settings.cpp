@@ -30,6 +30,7 @@ void visit_detector(const std::string& prefix, core::ZeroVelocityDetectorSetting
   v(prefix + "hysteresis_ratio", d.hysteresis_ratio);
   v(prefix + "min_stance_s", d.min_stance_s);
   v(prefix + "min_swing_s", d.min_swing_s);
+  v(prefix + "min_swing_peak_rate_rad_s", d.min_swing_peak_rate_rad_s);
 }
 
 /// Calls v(name, field) for every field of the paper's settings, in the header's order.
@@ -53,6 +54,8 @@ void visit(core::PaperTrackerSettings& s, V&& v) {
   v("gait_min_swing_s", s.gait.min_swing_s);
   v("adaptive_stance", s.adaptive_stance);
   visit_detector("stance_detector_", s.stance_detector, v);
+  v("min_step_length_m", s.min_step_length_m);
+  v("adaptive_accel_norm_tolerance_mps2", s.adaptive_accel_norm_tolerance_mps2);
   v("zupt_a", s.zupt.a);
   v("zupt_b", s.zupt.b);
   v("height_enabled", s.height.enabled);
@@ -64,6 +67,7 @@ void visit(core::PaperTrackerSettings& s, V&& v) {
   v("height_b_up", s.height.b_up);
   v("height_b_down", s.height.b_down);
   v("init_duration_s", s.init_duration_s);
+  v("init_gyro_bias_from_stillness", s.init_gyro_bias_from_stillness);
   v("init_min_duration_s", s.init_min_duration_s);
   v("max_dt_s", s.max_dt_s);
   v("accel_limit_mps2", s.accel_limit_mps2);
@@ -92,6 +96,7 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   visit_detector("detector_", s.detector, v);
   v("reference_dt_s", s.reference_dt_s);
   v("zupt_velocity_std_mps", s.zupt_velocity_std_mps);
+  v("zupt_threshold_ratio", s.zupt_threshold_ratio);
   v("use_zaru", s.use_zaru);
   v("zaru_rate_std_rad_s", s.zaru_rate_std_rad_s);
   v("use_yaw_rate_update", s.use_yaw_rate_update);
@@ -101,7 +106,9 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("level_step_max_m", s.level_step_max_m);
   v("level_height_std_m", s.level_height_std_m);
   v("min_step_length_m", s.min_step_length_m);
+  v("in_place_position_std_m", s.in_place_position_std_m);
   v("init_duration_s", s.init_duration_s);
+  v("init_gyro_bias_from_stillness", s.init_gyro_bias_from_stillness);
   v("init_min_duration_s", s.init_min_duration_s);
   v("max_dt_s", s.max_dt_s);
 }

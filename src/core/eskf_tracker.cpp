@@ -190,7 +190,13 @@ EskfTrackerOutput EskfTracker::push(const ImuSample& s) {
       in_swing_ = false;
       const Vec3 moved = filter_.p_w() - step_start_w_;
       const bool too_short = std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
-      if (zd.short_swing || too_short) {
+      if (zd.in_place_swing) {
+        // The foot did not step: it is where the swing began.
+        ++diag_.in_place_swings;
+        const real vp = settings_.in_place_position_std_m * settings_.in_place_position_std_m;
+        if (!filter_.update_block(kEskfP, step_start_w_ - filter_.p_w(), {vp, vp, vp}))
+          ++faults_.rejected_updates;
+      } else if (zd.short_swing || too_short) {
         ++diag_.short_swings;
       } else {
         first_stance_sample = true;

@@ -138,7 +138,7 @@ bool PaperTracker::compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w) 
   return disturbed;
 }
 
-StepEvent PaperTracker::finish_step(double t_s, bool too_brief, StepCorrection* correction) {
+StepEvent PaperTracker::finish_step(double t_s, bool too_brief, bool in_place, StepCorrection* correction) {
   const Vec3 e_v = zupt_.velocity_w();
   const auto& hs = height_.settings();
   int s = 0;
@@ -148,13 +148,15 @@ StepEvent PaperTracker::finish_step(double t_s, bool too_brief, StepCorrection* 
     b_z = height_.vertical_gain(s, settings_.zupt.b);
   }
   StepCorrection c = zupt_.correction(settings_.zupt.b, b_z);  // Eq. (12)
-  if (hs.enabled && s == 0) c.z_detrend_m = zupt_.corrected_displacement(c).z;  // level: dz = 0
+  if (hs.enabled && s == 0) c.detrend_m.z = zupt_.corrected_displacement(c).z;  // level: dz = 0
+  // A swing in place (the detector saw no stepping rotation): the foot is where it began.
+  if (in_place) c.detrend_m += zupt_.corrected_displacement(c);
   const Vec3 moved = zupt_.corrected_displacement(c);
   const Vec3 p_end = step_start_w_ + moved;
   // A swing too brief or too short to be a step (a shuffle, a fidget) still moves the foot.
   const bool too_short = settings_.adaptive_stance &&
                          std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
-  const bool counted = !too_brief && !too_short;
+  const bool counted = !too_brief && !too_short && !in_place;
   if (!counted) ++diag_.short_swings;
 
   StepEvent ev;
@@ -342,8 +344,9 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
     if (in_swing_) {
       in_swing_ = false;
       const bool too_brief = settings_.adaptive_stance && zv_.diagnostics().short_swing;
+      const bool in_place = settings_.adaptive_stance && zv_.diagnostics().in_place_swing;
       const uint32_t steps_before = steps_;
-      out.step = finish_step(s.t_s, too_brief, &out.correction);
+      out.step = finish_step(s.t_s, too_brief, in_place, &out.correction);
       out.swing_ended = true;
       out.step_ended = out.step.index > steps_before;
     }

@@ -155,7 +155,13 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   diag_.raw_stance = raw;
   diag_.swing_ended = false;
   diag_.short_swing = false;
+  diag_.in_place_swing = false;
 
+  if (!stance_ || !raw) {  // the swing's samples, the first one included
+    const real rate = gyro_b.norm();
+    if (stance_) diag_.swing_peak_rate_rad_s = 0;
+    diag_.swing_peak_rate_rad_s = rate > diag_.swing_peak_rate_rad_s ? rate : diag_.swing_peak_rate_rad_s;
+  }
   if (stance_) {
     if (!raw) {  // motion: the swing starts at once (no ZUPT on a moving foot)
       stance_ = false;
@@ -171,6 +177,7 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
       diag_.swing_ended = true;
       diag_.last_swing_s = swing_s_ - candidate_s_;
       diag_.short_swing = diag_.last_swing_s < s.min_swing_s;
+      diag_.in_place_swing = diag_.swing_peak_rate_rad_s < s.min_swing_peak_rate_rad_s;
       candidate_s_ = 0;
     }
   }

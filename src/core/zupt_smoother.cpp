@@ -41,7 +41,7 @@ Vec3 ZuptSmoother::corrected_displacement(const StepCorrection& c) const {
   Vec3 d;
   for (int j = 0; j < 3; ++j)
     d[j] = p_[j] - (c.m_eff[j] * sum_a_ + c.n_eff[j] * sum_b_);
-  d.z -= c.z_detrend_m;
+  d -= c.detrend_m;
   return d;
 }
 
@@ -55,7 +55,7 @@ void StepCorrector::apply(real dt_s, Vec3& p_w, Vec3& v_w) {
     p_w[j] -= (c_.m_eff[j] * sum_a_ + c_.n_eff[j] * sum_b_);
     v_w[j] -= c_.m_eff[j] * k + c_.n_eff[j] * k * k;
   }
-  if (c_.samples > 0) p_w.z -= c_.z_detrend_m * (k / real(c_.samples));
+  if (c_.samples > 0) p_w -= c_.detrend_m * (k / real(c_.samples));
 }
 
 }  // namespace footnav::core

@@ -192,3 +192,37 @@ TEST(EskfTracker, HeadingRateUpdateEstimatesTheVerticalGyroBiasInStance) {
   EXPECT_GT(yaw_abs[0], 0.2);               // 29 s at 0.01 rad/s unaided
   EXPECT_LT(yaw_abs[1], 0.25 * yaw_abs[0]);  // held once the bias is estimated
 }
+
+// A foot that moves where it stands: 0.8 s of motion integrating to 10 cm while it turns at
+// 1 rad/s at most (a stepping foot reaches 2.4 rad/s and more). The detector calls the swing in
+// place and the tracker holds the foot; the same motion at a stepping rate moves it.
+TEST(EskfTracker, SwingInPlaceHoldsTheFootAndIsNoStep) {
+  for (double rate : {1.0, 3.0}) {
+    EskfTracker tracker;
+    const double dt = 0.005, duration = 0.8, net = 0.10;
+    const int T = int(duration / dt + 0.5);
+    Pose last;
+    int i = 0;
+    auto push = [&](const Vec3& accel_b, const Vec3& gyro_b) {
+      ImuSample s;
+      s.t_s = i++ * dt;
+      s.accel_b = accel_b + Vec3{0, 0, real(0.01 * std::sin(i * 1.3))};
+      s.gyro_b = gyro_b + Vec3{real(0.001 * std::cos(i * 0.7)), 0, 0};
+      last = tracker.push(s).pose;
+    };
+    for (int k = 0; k < 400; ++k) push({0, 0, kStandardGravity_mps2}, {});
+    for (int k = 0; k < T; ++k)
+      push({real(net * 2 * kPi / (duration * duration) * std::sin(2 * kPi * k / T)), 0, kStandardGravity_mps2},
+           {real(k < T / 2 ? rate : -rate), 0, 0});
+    for (int k = 0; k < 200; ++k) push({0, 0, kStandardGravity_mps2}, {});
+    if (rate < 2) {
+      EXPECT_EQ(tracker.diagnostics().in_place_swings, 1u);
+      EXPECT_EQ(tracker.steps(), 0u);
+      EXPECT_LT(Vec3(last.p_w.x, last.p_w.y, 0).norm(), 0.01);
+    } else {
+      EXPECT_EQ(tracker.diagnostics().in_place_swings, 0u);
+      EXPECT_EQ(tracker.steps(), 1u);
+      EXPECT_GT(last.p_w.x, 0.05);
+    }
+  }
+}

@@ -133,34 +133,70 @@ TEST(PaperTracker, WithoutMagnetometerHeadingComesFromTheGyro) {
   EXPECT_NEAR(out.pose.q_b_to_w.to_euler().yaw, 0.0, 0.01);  // yaw starts at 0 without a compass
 }
 
-TEST(PaperTracker, AdaptiveStanceShortSwingMovesTheFootButIsNoStep) {
-  PaperTrackerSettings st;
-  st.adaptive_stance = true;
-  PaperTracker tr(st);
+namespace {
+struct SwingResult {
+  bool swing_ended = false, step_ended = false;
+  Vec3 p_w;  ///< m: the foot after the swing
+};
+
+/// Paper chain with the adaptive stance: 2 s standing, then a forward push and back lasting
+/// `duration_s` that moves the foot `net_m` along x while it turns about x at +-`rate_rad_s`,
+/// then standing until the swing ends.
+SwingResult adaptive_swing(double duration_s, double net_m, double rate_rad_s, PaperTracker* tr) {
   Noise n;
   const Quat level;
   double t = 0;
   const double dt = 0.005;
-  for (int i = 0; i < 400; ++i, t += dt) tr.push(still_sample(t, n, level));
-  // A 0.1 s twitch (shorter than min_swing_s = 0.3 s): forward push and back, 2 cm net.
-  const int T = 20;
+  for (int i = 0; i < 400; ++i, t += dt) tr->push(still_sample(t, n, level));
+  const int T = int(duration_s / dt + 0.5);
   for (int k = 0; k < T; ++k, t += dt) {
     ImuSample s = still_sample(t, n, level);
-    s.accel_b.x += 0.02 * 2 * M_PI / (0.1 * 0.1) * std::sin(2 * M_PI * k / T);
-    s.gyro_b.x += k < T / 2 ? 2.0 : -2.0;
-    tr.push(s);
+    s.accel_b.x += net_m * 2 * M_PI / (duration_s * duration_s) * std::sin(2 * M_PI * k / T);
+    s.gyro_b.x += k < T / 2 ? rate_rad_s : -rate_rad_s;
+    tr->push(s);
   }
-  bool swing_ended = false, step_ended = false;
-  TrackerOutput out;
+  SwingResult r;
   for (int i = 0; i < 200; ++i, t += dt) {
-    out = tr.push(still_sample(t, n, level));
-    swing_ended = swing_ended || out.swing_ended;
-    step_ended = step_ended || out.step_ended;
+    const TrackerOutput out = tr->push(still_sample(t, n, level));
+    r.swing_ended = r.swing_ended || out.swing_ended;
+    r.step_ended = r.step_ended || out.step_ended;
+    r.p_w = out.pose.p_w;
     if (out.swing_ended) break;
   }
-  EXPECT_TRUE(swing_ended);
-  EXPECT_FALSE(step_ended);
+  return r;
+}
+
+PaperTrackerSettings adaptive_settings() {
+  PaperTrackerSettings st;
+  st.adaptive_stance = true;
+  return st;
+}
+}  // namespace
+
+TEST(PaperTracker, AdaptiveStanceShortSwingMovesTheFootButIsNoStep) {
+  PaperTracker tr(adaptive_settings());
+  // A 0.1 s twitch (shorter than min_swing_s = 0.3 s) turning at a stepping rate, 2 cm net.
+  const SwingResult r = adaptive_swing(0.1, 0.02, 3.0, &tr);
+  EXPECT_TRUE(r.swing_ended);
+  EXPECT_FALSE(r.step_ended);
   EXPECT_EQ(tr.steps(), 0u);
   EXPECT_EQ(tr.diagnostics().short_swings, 1u);
-  EXPECT_GT(out.pose.p_w.x, 0.005);  // the twitch's displacement is kept
+  EXPECT_GT(r.p_w.x, 0.005);  // the twitch's displacement is kept
+}
+
+TEST(PaperTracker, AdaptiveStanceSwingInPlaceHoldsTheFoot) {
+  PaperTracker tr(adaptive_settings());
+  // 0.8 s of motion (a step's duration) integrating to 10 cm, but the foot never turns faster
+  // than 1 rad/s (a stepping foot reaches 2.4 rad/s and more): a foot moving where it stands.
+  const SwingResult r = adaptive_swing(0.8, 0.10, 1.0, &tr);
+  EXPECT_TRUE(r.swing_ended);
+  EXPECT_FALSE(r.step_ended);
+  EXPECT_EQ(tr.steps(), 0u);
+  EXPECT_EQ(tr.diagnostics().short_swings, 1u);
+  EXPECT_LT(r.p_w.norm(), 1e-6);
+  // The same motion at a stepping rate is a step of about 10 cm.
+  PaperTracker stepping(adaptive_settings());
+  const SwingResult s = adaptive_swing(0.8, 0.10, 3.0, &stepping);
+  EXPECT_TRUE(s.step_ended);
+  EXPECT_GT(s.p_w.x, 0.05);
 }

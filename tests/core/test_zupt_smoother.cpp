@@ -77,7 +77,7 @@ TEST(ZuptSmoother, ReplayOfProvisionalSamplesMatchesClosedForm) {
     v.push_back(z.velocity_w());
   }
   StepCorrection c = z.correction(1.0, 1.15);
-  c.z_detrend_m = 0.01;
+  c.detrend_m = Vec3{0.02, -0.005, 0.01};
   StepCorrector r;
   r.begin(c);
   for (size_t i = 0; i < p.size(); ++i) r.apply(sw.dt, p[i], v[i]);

@@ -81,6 +81,9 @@ TEST(ReplayBounds, EskfHoldsTheBoundsItMeets) {
     expect_at_most(t, id, "armse_2d_m", 0.10);
   expect_at_most(t, "microstrain-34", "footprint_rmse_m", 0.25);
   expect_at_most(t, "microstrain-17", "footprint_rmse_m", 0.25);
+  // The crawl within the paper-chain bound, short of pyshoe's optimum 0.027 (measured 0.070 m;
+  // 0.127 m before swings in place held the foot).
+  expect_at_most(t, "vicon-2018-02-09-11-16-53", "armse_2d_m", 0.10);
   const double d34 = metric(t, "microstrain-34", "strides_detected");
   EXPECT_TRUE(std::fabs(d34 - metric(t, "microstrain-34", "strides_true")) <= 1) << d34;
 }
@@ -106,7 +109,8 @@ TEST(ReplayBounds, PaperAdaptiveHoldsTheBoundsItMeets) {
   if (!run("paper-adaptive", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
   for (const char* id : {"xio-long-walk", "xio-short-walk", "openshoe-44"})
     expect_at_most(t, id, "return_error_pct", 0.5);
-  for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-27-11-11-24"})
+  // The crawl: 0.207 m before swings in place held the foot.
+  for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-27-11-11-24", "vicon-2018-02-09-11-16-53"})
     expect_at_most(t, id, "armse_2d_m", 0.10);
   // Regression guard short of the bound (measured 0.101 m; 0.251 m when the start-up stillness
   // was judged by the paper's low-passed test, which noticed the first swing late).

@@ -44,6 +44,10 @@ struct EskfTrackerSettings {
   real level_step_max_m = real(0.1);         ///< m: |height change| of a level step (a stair is >= 0.15 m)
   real level_height_std_m = real(0.01);      ///< m per sample at reference_dt_s
   real min_step_length_m = real(0);          ///< m: a swing moving the foot less (horizontally) is not a step
+  /// m: at the end of a swing the detector calls in place (its angular rate stayed below
+  /// detector.min_swing_peak_rate_rad_s), a zero-displacement update holds the foot where the
+  /// swing began, with this sigma. The swing is no step.
+  real in_place_position_std_m = real(0.01);
   real init_duration_s = real(0.5);          ///< s of stillness averaged for the initial attitude
   /// Start the gyro bias at the start-up stillness's mean rate. Off: a standing foot is not a
   /// still sensor. On the slow Vicon walk the start-up mean is 0.019 rad/s about z (the foot
@@ -77,6 +81,7 @@ struct EskfTrackerDiagnostics {
   uint32_t level_aids = 0;    ///< height pseudo-measurements applied
   uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
   uint32_t short_swings = 0;  ///< swings shorter than min_swing_s (not steps)
+  uint32_t in_place_swings = 0;  ///< swings the detector called in place (foot held, not steps)
   ZeroVelocityDiagnostics detector;
 };
 

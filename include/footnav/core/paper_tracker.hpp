@@ -119,7 +119,7 @@ struct PaperTrackerDiagnostics {
   real fused_heading_rad = 0;    ///< h of Eq. (7)
   uint32_t timed_fusions = 0;
   uint32_t compass_disturbed = 0;  ///< compass samples refused by the disturbance gate
-  uint32_t short_swings = 0;       ///< swings shorter than min_swing_s (adaptive stance): not steps
+  uint32_t short_swings = 0;       ///< swings too brief, too short or in place (adaptive stance): not steps
   GaitDiagnostics gait;
   HeadingFusionDiagnostics heading;
 };
@@ -142,7 +142,9 @@ class PaperTracker {
   bool initialise_from_stillness(const ImuSample& s, real dt_s);
   Quat navigation_attitude() const;
   bool compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w);
-  StepEvent finish_step(double t_s, bool too_brief, StepCorrection* correction);
+  /// Eq. (12-13) at the end of a swing. too_brief: the swing was shorter than a step's; in_place:
+  /// the detector saw no stepping rotation, so the correction also takes the displacement out.
+  StepEvent finish_step(double t_s, bool too_brief, bool in_place, StepCorrection* correction);
   bool in_stance() const { return settings_.adaptive_stance ? zv_.stance() : gait_.stance(); }
 
   PaperTrackerSettings settings_;

@@ -25,7 +25,9 @@
 // threshold within a fixed ratio of the swings when the floor is still that of a long standing.
 // Hysteresis: a stance ends only when T exceeds thr * hysteresis_ratio. Durations: the raw
 // decision must hold min_stance_s before a stance begins; a swing shorter than min_swing_s is
-// reported as such (Diagnostics::short_swing) so that trackers do not count it as a step.
+// reported as such (Diagnostics::short_swing) so that trackers do not count it as a step, and a
+// swing whose angular rate stays below min_swing_peak_rate_rad_s as in place (the foot moved
+// where it stands: trackers hold it there).
 #pragma once
 
 #include <cstdint>
@@ -56,6 +58,12 @@ struct ZeroVelocityDetectorSettings {
   real hysteresis_ratio = real(2.0);     ///< stance ends above thr * ratio
   real min_stance_s = real(0.01);        ///< s the raw decision must hold before a stance begins
   real min_swing_s = real(0.3);          ///< s: shorter swings are flagged short (not a step; a walking swing lasts >= 0.35 s)
+  /// rad/s: a swing whose angular rate never reaches this is flagged in place. A stepping foot
+  /// pitches through about a radian between toe-off and heel strike (>= 2.4 rad/s at the peak
+  /// even in the slowest walk of the shared recordings); a foot that only rolls, lifts or
+  /// shifts where it stands (crawling, kneeling, fidgeting) stays below about 1.6 rad/s.
+  /// 0: no swing is in place.
+  real min_swing_peak_rate_rad_s = real(2.0);
 };
 
 struct ZeroVelocityDiagnostics {
@@ -66,7 +74,9 @@ struct ZeroVelocityDiagnostics {
   bool raw_stance = false;   ///< T below the (hysteresis) threshold, before the duration rule
   bool swing_ended = false;  ///< this sample ended a swing
   bool short_swing = false;  ///< ... and that swing was shorter than min_swing_s
+  bool in_place_swing = false;  ///< ... and its angular rate stayed below min_swing_peak_rate_rad_s
   real last_swing_s = 0;     ///< s: duration of the last finished swing
+  real swing_peak_rate_rad_s = 0;  ///< rad/s: largest |gyro| of the current (or last) swing
 };
 
 class ZeroVelocityDetector {

@@ -32,7 +32,7 @@ struct ZuptSmootherSettings {
 struct StepCorrection {
   Vec3 m_eff;                ///< b * m per axis, m/s per sample
   Vec3 n_eff;                ///< b * n per axis, m/s per sample^2
-  real z_detrend_m = 0;      ///< m, removed from z in proportion t / T
+  Vec3 detrend_m;            ///< m, removed from the displacement in proportion t / T
   uint32_t samples = 0;      ///< T
 };
 
