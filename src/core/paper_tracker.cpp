@@ -44,6 +44,7 @@ void PaperTracker::reset() {
   norm_still_s_ = 0;
   samples_ = 0;
   in_swing_ = false;
+  lead_head_ = lead_count_ = 0;
   steps_ = 0;
   p_w_ = step_start_w_ = Vec3{};
   step_start_t_s_ = 0;
@@ -138,6 +139,25 @@ bool PaperTracker::compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w) 
   return disturbed;
 }
 
+void PaperTracker::begin_swing_with_lead() {
+  // The newest stance samples spanning half the detector's window, oldest first.
+  const real lead_s = settings_.stance_detector.window_s / 2;
+  int n = 0;
+  real span = 0;
+  while (n < lead_count_) {
+    const int idx = (lead_head_ - 1 - n + kLeadCapacity) % kLeadCapacity;
+    if (span + lead_dt_[idx] > lead_s * real(1.0001)) break;
+    span += lead_dt_[idx];
+    ++n;
+  }
+  for (int k = 0; k < n; ++k) {
+    const int idx = (lead_head_ - n + k + kLeadCapacity) % kLeadCapacity;
+    zupt_.add(lead_accel_w_[idx], lead_dt_[idx]);
+  }
+  zupt_.mark_lead();
+  lead_head_ = lead_count_ = 0;
+}
+
 StepEvent PaperTracker::finish_step(double t_s, bool too_brief, bool in_place, StepCorrection* correction) {
   const Vec3 e_v = zupt_.velocity_w();
   const auto& hs = height_.settings();
@@ -164,7 +184,7 @@ StepEvent PaperTracker::finish_step(double t_s, bool too_brief, bool in_place, S
   ev.t_start_s = step_start_t_s_;
   ev.t_end_s = t_s;
   ev.first_sample = step_first_sample_;
-  ev.samples = zupt_.samples();
+  ev.samples = zupt_.samples() - zupt_.lead_samples();  // the provisional poses
   ev.p_start_w = step_start_w_;
   ev.p_end_w = p_end;
   ev.velocity_error_w = e_v;
@@ -199,7 +219,7 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
       if (std::isfinite(offset)) time_offset_s_ = offset;
     } else if (d == 0) {
       ++faults_.repeated_timestamps;
-    } else if (!(d <= settings_.max_dt_s)) {
+    } else if (!(d <= double(settings_.max_dt_s))) {
       // A gap: the samples in it are lost; integrate this one over a regular interval
       // instead of the whole gap (the foot's motion in the gap is unknown either way).
       ++faults_.gaps;
@@ -327,15 +347,17 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   Pose& pose = out.pose;
   pose.t_s = s.t_s;
   pose.q_b_to_w = q_nav;
+  const Vec3 accel_motion_w = accel_w + kGravity_w;
   if (!stance) {
     if (!in_swing_) {
       in_swing_ = true;
       zupt_.begin();
+      begin_swing_with_lead();
       step_start_w_ = p_w_;
       step_start_t_s_ = s.t_s;
       step_first_sample_ = index;
     }
-    zupt_.add(accel_w + kGravity_w, dt);
+    zupt_.add(accel_motion_w, dt);
     pose.p_w = step_start_w_ + zupt_.displacement_w();
     pose.v_w = zupt_.velocity_w();
     pose.stance = false;
@@ -353,6 +375,12 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
     pose.p_w = p_w_;
     pose.v_w = Vec3{};
     pose.stance = true;
+    if (settings_.adaptive_stance && settings_.swing_lead && dt > 0) {
+      lead_accel_w_[lead_head_] = accel_motion_w;
+      lead_dt_[lead_head_] = dt;
+      lead_head_ = (lead_head_ + 1) % kLeadCapacity;
+      if (lead_count_ < kLeadCapacity) ++lead_count_;
+    }
   }
   pose.step = steps_;
   last_pose_ = pose;

@@ -6,6 +6,8 @@ void ZuptSmoother::begin() {
   v_ = p_ = Vec3{};
   t_ = 0;
   sum_a_ = sum_b_ = 0;
+  lead_t_ = 0;
+  lead_sum_a_ = lead_sum_b_ = 0;
   vz_max_ = vz_min_ = 0;
 }
 
@@ -24,6 +26,9 @@ void ZuptSmoother::add(const Vec3& accel_motion_w, real dt_s) {
 StepCorrection ZuptSmoother::correction(real b_xy, real b_z) const {
   StepCorrection c;
   c.samples = t_;
+  c.lead_samples = lead_t_;
+  c.lead_sum_a = lead_sum_a_;
+  c.lead_sum_b = lead_sum_b_;
   if (t_ == 0) return c;
   const real a = settings_.a;
   const real T = real(t_);

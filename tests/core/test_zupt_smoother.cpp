@@ -67,25 +67,31 @@ TEST(ZuptSmoother, CorrectionReducesDisplacementError) {
 }
 
 TEST(ZuptSmoother, ReplayOfProvisionalSamplesMatchesClosedForm) {
-  Swing sw;
-  ZuptSmoother z;
-  z.begin();
-  std::vector<Vec3> p, v;
-  for (int k = 1; k <= sw.T; ++k) {
-    z.add(sw.accel(k), sw.dt);
-    p.push_back(z.displacement_w());
-    v.push_back(z.velocity_w());
+  // Without a lead, and with a lead of samples integrated before the first provisional pose.
+  for (int lead : {0, 7}) {
+    Swing sw;
+    ZuptSmoother z;
+    z.begin();
+    std::vector<Vec3> p, v;
+    for (int k = 1; k <= sw.T; ++k) {
+      z.add(sw.accel(k), sw.dt);
+      if (k == lead) z.mark_lead();
+      if (k <= lead) continue;
+      p.push_back(z.displacement_w());
+      v.push_back(z.velocity_w());
+    }
+    EXPECT_EQ(z.lead_samples(), uint32_t(lead));
+    StepCorrection c = z.correction(1.0, 1.15);
+    c.detrend_m = Vec3{0.02, -0.005, 0.01};
+    StepCorrector r;
+    r.begin(c);
+    for (size_t i = 0; i < p.size(); ++i) r.apply(sw.dt, p[i], v[i]);
+    const Vec3 closed = z.corrected_displacement(c);
+    EXPECT_NEAR(p.back().x, closed.x, 1e-12) << lead;
+    EXPECT_NEAR(p.back().y, closed.y, 1e-12) << lead;
+    EXPECT_NEAR(p.back().z, closed.z, 1e-12) << lead;
+    EXPECT_NEAR(v.back().x, 0, 1e-12) << lead;
   }
-  StepCorrection c = z.correction(1.0, 1.15);
-  c.detrend_m = Vec3{0.02, -0.005, 0.01};
-  StepCorrector r;
-  r.begin(c);
-  for (size_t i = 0; i < p.size(); ++i) r.apply(sw.dt, p[i], v[i]);
-  const Vec3 closed = z.corrected_displacement(c);
-  EXPECT_NEAR(p.back().x, closed.x, 1e-12);
-  EXPECT_NEAR(p.back().y, closed.y, 1e-12);
-  EXPECT_NEAR(p.back().z, closed.z, 1e-12);
-  EXPECT_NEAR(v.back().x, 0, 1e-12);
 }
 
 TEST(ZuptSmoother, TracksVerticalExtremes) {

@@ -40,6 +40,12 @@ struct PaperTrackerSettings {
   /// refused most of a run's short stances (Vicon run ARMSE 0.137 m; 0.081 m with 3, the other
   /// recordings within 0.01).
   real adaptive_accel_norm_tolerance_mps2 = real(3.0);
+  /// Adaptive stance only: a swing's integration starts half the detector's window
+  /// (stance_detector.window_s / 2) before the sample that ends the stance. The window's
+  /// statistic crosses the threshold once the motion fills part of the window, so the decision
+  /// belongs to the window's centre; from the detecting sample on, the foot's first motion
+  /// (heel-off) was lost and every stride came out short.
+  bool swing_lead = true;
 
   /// The AHRS settings the tracker runs with (the adaptive gate applied).
   AhrsSettings effective_ahrs() const {
@@ -145,6 +151,8 @@ class PaperTracker {
   /// Eq. (12-13) at the end of a swing. too_brief: the swing was shorter than a step's; in_place:
   /// the detector saw no stepping rotation, so the correction also takes the displacement out.
   StepEvent finish_step(double t_s, bool too_brief, bool in_place, StepCorrection* correction);
+  /// Feeds the swing's lead (swing_lead) to the step integration just begun.
+  void begin_swing_with_lead();
   bool in_stance() const { return settings_.adaptive_stance ? zv_.stance() : gait_.stance(); }
 
   PaperTrackerSettings settings_;
@@ -177,6 +185,11 @@ class PaperTracker {
   real norm_still_s_ = 0;   ///< s: at rest by the acceleration norm (attitude-free)
   uint64_t samples_ = 0;
   bool in_swing_ = false;
+  // The last stance samples (motion acceleration, world frame, and dt): a swing's lead.
+  static constexpr int kLeadCapacity = ZeroVelocityDetector::kCapacity / 2 + 1;
+  Vec3 lead_accel_w_[kLeadCapacity];
+  real lead_dt_[kLeadCapacity] = {};
+  int lead_head_ = 0, lead_count_ = 0;
   uint32_t steps_ = 0;
   Vec3 p_w_;               ///< m: position at the last stance (final)
   Vec3 step_start_w_;      ///< m: position when the current swing began

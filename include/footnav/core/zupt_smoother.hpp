@@ -13,7 +13,9 @@
 //   dp_k = b (m A_k + n B_k),  A_k = sum_i dt_i (2i - 1) / 2,  B_k = sum_i dt_i (i^2 + (i-1)^2) / 2
 // The smoother therefore keeps no per-sample buffer (constant memory on a microcontroller);
 // a host that wants the corrected position of every sample replays the step with
-// StepCorrector on the provisional poses it kept.
+// StepCorrector on the provisional poses it kept. Samples integrated before the first
+// provisional pose (a lead, see mark_lead) are carried in the correction as their count and
+// running sums, so that the replay starts where they end.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +36,8 @@ struct StepCorrection {
   Vec3 n_eff;                ///< b * n per axis, m/s per sample^2
   Vec3 detrend_m;            ///< m, removed from the displacement in proportion t / T
   uint32_t samples = 0;      ///< T
+  uint32_t lead_samples = 0; ///< of T, integrated before the first provisional pose
+  real lead_sum_a = 0, lead_sum_b = 0;  ///< A and B of the header comment over the lead
 };
 
 class ZuptSmoother {
@@ -45,7 +49,11 @@ class ZuptSmoother {
   /// One swing sample: motion acceleration (gravity removed, world frame) and its period.
   void add(const Vec3& accel_motion_w, real dt_s);
 
+  /// The samples added so far precede the step's first provisional pose (see StepCorrection).
+  void mark_lead() { lead_t_ = t_; lead_sum_a_ = sum_a_; lead_sum_b_ = sum_b_; }
+
   uint32_t samples() const { return t_; }
+  uint32_t lead_samples() const { return lead_t_; }
   const Vec3& velocity_w() const { return v_; }      ///< uncorrected v_t, m/s
   const Vec3& displacement_w() const { return p_; }  ///< uncorrected, since begin(), m
   real vz_max_mps() const { return vz_max_; }        ///< largest vertical velocity so far
@@ -63,13 +71,20 @@ class ZuptSmoother {
   Vec3 v_, p_;
   uint32_t t_ = 0;
   real sum_a_ = 0, sum_b_ = 0;  ///< A_T and B_T of the header comment
+  uint32_t lead_t_ = 0;
+  real lead_sum_a_ = 0, lead_sum_b_ = 0;
   real vz_max_ = 0, vz_min_ = 0;
 };
 
 /// Replays a step's correction on the provisional samples of that step, in order.
 class StepCorrector {
  public:
-  void begin(const StepCorrection& c) { c_ = c; k_ = 0; sum_a_ = sum_b_ = 0; }
+  void begin(const StepCorrection& c) {
+    c_ = c;
+    k_ = c.lead_samples;
+    sum_a_ = c.lead_sum_a;
+    sum_b_ = c.lead_sum_b;
+  }
   /// Corrects one provisional sample (position relative to anything, velocity uncorrected).
   void apply(real dt_s, Vec3& p_w, Vec3& v_w);
 
