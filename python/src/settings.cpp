@@ -56,6 +56,7 @@ void visit(core::PaperTrackerSettings& s, V&& v) {
   visit_detector("stance_detector_", s.stance_detector, v);
   v("min_step_length_m", s.min_step_length_m);
   v("adaptive_accel_norm_tolerance_mps2", s.adaptive_accel_norm_tolerance_mps2);
+  v("swing_lead", s.swing_lead);
   v("zupt_a", s.zupt.a);
   v("zupt_b", s.zupt.b);
   v("height_enabled", s.height.enabled);
