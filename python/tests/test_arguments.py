@@ -84,6 +84,9 @@ def test_defaults_are_the_cpp_defaults():
     assert e["use_yaw_rate_update"] is False and "stance_detector_threshold" not in e
     pa = footnav.default_settings("paper-adaptive")
     assert pa["adaptive_stance"] is False and pa["stance_detector_statistic"] == "shoe"
+    assert pa["swing_lead"] is True and pa["stance_detector_min_swing_peak_rate_rad_s"] == pytest.approx(2.0)
+    assert e["detector_min_swing_peak_rate_rad_s"] == pytest.approx(2.0)
+    assert e["zupt_threshold_ratio"] == pytest.approx(0.65) and e["init_gyro_bias_from_stillness"] is False
     t, a, g = still_then_walk()
     # Every default given back explicitly changes nothing.
     base = footnav.track(t, a, g)
