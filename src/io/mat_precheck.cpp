@@ -35,6 +35,7 @@ struct Checker {
     while (at + 4 <= data.size()) {
       const uint32_t tag = u32(data.data() + at);
       if ((tag >> 16) != 0) {  // small element: 2-byte count, 2-byte type, 4 bytes of data
+        if (!in_matrix) return error(base + at, "data outside a variable (expected miMATRIX or miCOMPRESSED)");
         if ((tag >> 16) > 4) return error(base + at, "small element of more than 4 bytes");
         if (in_matrix && index < 2) return error(base + at, "array flags or dimensions missing");
         if (in_matrix && index == 2 && (tag & 0xffff) != kMiInt8)
@@ -45,6 +46,11 @@ struct Checker {
       }
       if (at + 8 > data.size()) return error(base + at, "element tag cut off");
       const uint32_t type = tag;
+      // Outside a variable only variables may follow: libmatio reads the parts of an empty
+      // miMATRIX from whatever comes after it, dimensions of any size included.
+      if (!in_matrix && type != kMiMatrix && type != kMiCompressed)
+        return error(base + at, "element of type " + std::to_string(type) +
+                                    " outside a variable (expected miMATRIX or miCOMPRESSED)");
       const uint64_t nbytes = u32(data.data() + at + 4);
       const size_t left = data.size() - at - 8;
       if (nbytes > left)

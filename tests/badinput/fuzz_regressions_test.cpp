@@ -237,6 +237,21 @@ TEST_F(MatFile, VariableEndingBeforeItsDimensionsIsAnError) {
       << r.error().to_string();
 }
 
+// Finding 6 (fuzz_read_pyshoe_mat, 30 s run): an empty miMATRIX (a legal placeholder) followed by
+// array flags, dimensions of 14 million x 178, a name and data at the top level: libmatio took
+// them as the empty variable's parts and allocated 20 GB for it.
+TEST_F(MatFile, VariablePartsOutsideAVariableAreAnError) {
+  std::string s = mat(8, 14090239, 178);
+  const uint32_t empty = 0;
+  std::memcpy(s.data() + 128 + 4, &empty, 4);  // the parts now follow the empty variable
+  write(s);
+  footnav::io::ReadOptions o;
+  o.format = "pyshoe-mat";
+  auto r = footnav::io::read_recording(path_, o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("outside a variable"), std::string::npos) << r.error().to_string();
+}
+
 TEST_F(MatFile, SoundStructurePassesTheCheck) {
   write(mat(8, 1, 1));  // 1 x 1: structurally fine, then refused by the reader for its shape
   footnav::io::ReadOptions o;
