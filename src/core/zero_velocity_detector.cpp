@@ -46,6 +46,7 @@ void ZeroVelocityDetector::reset() {
   block_head_ = blocks_ = 0;
   block_elapsed_s_ = 0;
   candidate_s_ = swing_s_ = 0;
+  swing_peak_rate_sq_ = 0;
 }
 
 real ZeroVelocityDetector::statistic(const ZeroVelocityDetectorSettings& s, const Vec3* a,
@@ -157,10 +158,10 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   diag_.short_swing = false;
   diag_.in_place_swing = false;
 
-  if (!stance_ || !raw) {  // the swing's samples, the first one included
-    const real rate = gyro_b.norm();
-    if (stance_) diag_.swing_peak_rate_rad_s = 0;
-    diag_.swing_peak_rate_rad_s = rate > diag_.swing_peak_rate_rad_s ? rate : diag_.swing_peak_rate_rad_s;
+  if (!stance_ || !raw) {  // the swing's samples, the first one included (squared: no sqrt per sample)
+    const real rate_sq = gyro_b.squared_norm();
+    if (stance_) swing_peak_rate_sq_ = 0;
+    swing_peak_rate_sq_ = rate_sq > swing_peak_rate_sq_ ? rate_sq : swing_peak_rate_sq_;
   }
   if (stance_) {
     if (!raw) {  // motion: the swing starts at once (no ZUPT on a moving foot)
@@ -177,6 +178,7 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
       diag_.swing_ended = true;
       diag_.last_swing_s = swing_s_ - candidate_s_;
       diag_.short_swing = diag_.last_swing_s < s.min_swing_s;
+      diag_.swing_peak_rate_rad_s = std::sqrt(swing_peak_rate_sq_);
       diag_.in_place_swing = diag_.swing_peak_rate_rad_s < s.min_swing_peak_rate_rad_s;
       candidate_s_ = 0;
     }

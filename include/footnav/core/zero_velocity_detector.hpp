@@ -76,7 +76,7 @@ struct ZeroVelocityDiagnostics {
   bool short_swing = false;  ///< ... and that swing was shorter than min_swing_s
   bool in_place_swing = false;  ///< ... and its angular rate stayed below min_swing_peak_rate_rad_s
   real last_swing_s = 0;     ///< s: duration of the last finished swing
-  real swing_peak_rate_rad_s = 0;  ///< rad/s: largest |gyro| of the current (or last) swing
+  real swing_peak_rate_rad_s = 0;  ///< rad/s: largest |gyro| of the last finished swing
 };
 
 class ZeroVelocityDetector {
@@ -112,6 +112,7 @@ class ZeroVelocityDetector {
   real ln_peak_ = 0, ln_floor_ = 0;
   real candidate_s_ = 0;  ///< s the raw decision has said stance during a swing
   real swing_s_ = 0;      ///< s of the current swing
+  real swing_peak_rate_sq_ = 0;  ///< (rad/s)^2: largest |gyro|^2 of the current swing
   real ln_threshold_ = 0, ln_threshold_min_ = 0, ln_threshold_max_ = 0, ln_peak_ratio_ = 0;
   /// exp(x), recomputed only when x changes.
   class ExpCache {
