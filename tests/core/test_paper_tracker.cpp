@@ -171,16 +171,21 @@ PaperTrackerSettings adaptive_settings() {
   st.adaptive_stance = true;
   return st;
 }
+
+/// The swing ended, and it was the tracker's first swing that is no step.
+void expect_swing_but_no_step(const SwingResult& r, const PaperTracker& tr) {
+  EXPECT_TRUE(r.swing_ended);
+  EXPECT_FALSE(r.step_ended);
+  EXPECT_EQ(tr.steps(), 0u);
+  EXPECT_EQ(tr.diagnostics().short_swings, 1u);
+}
 }  // namespace
 
 TEST(PaperTracker, AdaptiveStanceShortSwingMovesTheFootButIsNoStep) {
   PaperTracker tr(adaptive_settings());
   // A 0.1 s twitch (shorter than min_swing_s = 0.3 s) turning at a stepping rate, 2 cm net.
   const SwingResult r = adaptive_swing(0.1, 0.02, 3.0, &tr);
-  EXPECT_TRUE(r.swing_ended);
-  EXPECT_FALSE(r.step_ended);
-  EXPECT_EQ(tr.steps(), 0u);
-  EXPECT_EQ(tr.diagnostics().short_swings, 1u);
+  expect_swing_but_no_step(r, tr);
   EXPECT_GT(r.p_w.x, 0.005);  // the twitch's displacement is kept
 }
 
@@ -189,10 +194,7 @@ TEST(PaperTracker, AdaptiveStanceSwingInPlaceHoldsTheFoot) {
   // 0.8 s of motion (a step's duration) integrating to 10 cm, but the foot never turns faster
   // than 1 rad/s (a stepping foot reaches 2.4 rad/s and more): a foot moving where it stands.
   const SwingResult r = adaptive_swing(0.8, 0.10, 1.0, &tr);
-  EXPECT_TRUE(r.swing_ended);
-  EXPECT_FALSE(r.step_ended);
-  EXPECT_EQ(tr.steps(), 0u);
-  EXPECT_EQ(tr.diagnostics().short_swings, 1u);
+  expect_swing_but_no_step(r, tr);
   EXPECT_LT(r.p_w.norm(), 1e-6);
   // The same motion at a stepping rate is a step of about 10 cm.
   PaperTracker stepping(adaptive_settings());
