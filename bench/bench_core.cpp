@@ -38,7 +38,7 @@ void BM_EskfSmootherForward(benchmark::State& state) {
     pipeline::RtsSmoother smoother;
     smoother.reserve(walk.size());
     for (const core::ImuSample& s : walk)
-      if (tracker.push(s).filter_running) smoother.push(tracker.filter());
+      if (tracker.push(s).advanced) smoother.push(tracker.filter());
     benchmark::DoNotOptimize(smoother.size());
   }
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(walk.size()));
@@ -50,7 +50,7 @@ void BM_EskfSmootherBackward(benchmark::State& state) {
   pipeline::RtsSmoother recorded;
   recorded.reserve(walk.size());
   for (const core::ImuSample& s : walk)
-    if (tracker.push(s).filter_running) recorded.push(tracker.filter());
+    if (tracker.push(s).advanced) recorded.push(tracker.filter());
   for (auto _ : state) benchmark::DoNotOptimize(recorded.smooth());  // reads its records only
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(recorded.size()));
 }

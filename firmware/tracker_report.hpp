@@ -13,6 +13,16 @@
 
 namespace footnav::fw {
 
+/// The "step" line of a step that became final.
+template <class Output>
+void report_step(const Output& out) {
+  if (!out.step_ended) return;
+  const core::StepEvent& e = out.step;
+  Line().text("step ").integer(e.index).text(" ").fixed(e.t_end_s, 6).text(" ")
+      .fixed(e.p_end_w.x, 6).text(" ").fixed(e.p_end_w.y, 6).text(" ").fixed(e.p_end_w.z, 6)
+      .text(" ").fixed(e.heading_rad, 6).text(" ").integer(e.height_class).send();
+}
+
 template <class Tracker>
 void run_walk(const char* name, Tracker& tracker, const RawRecord* records, uint32_t n,
               const SensorConfig& config, uint32_t instr_per_1024_ticks) {
@@ -28,13 +38,9 @@ void run_walk(const char* name, Tracker& tracker, const RawRecord* records, uint
     ticks_total += dt;
     if (dt > ticks_max) ticks_max = dt;
     last = out.pose;
-    if (out.step_ended) {
-      const core::StepEvent& e = out.step;
-      Line().text("step ").integer(e.index).text(" ").fixed(e.t_end_s, 6).text(" ")
-          .fixed(e.p_end_w.x, 6).text(" ").fixed(e.p_end_w.y, 6).text(" ").fixed(e.p_end_w.z, 6)
-          .text(" ").fixed(e.heading_rad, 6).text(" ").integer(e.height_class).send();
-    }
+    report_step(out);
   }
+  report_step(tracker.finish());  // the last step, if it waited for its stance to end
   const core::Euler att = last.q_b_to_w.to_euler();
   Line().text("final ").fixed(last.t_s, 6).text(" ").fixed(last.p_w.x, 6).text(" ")
       .fixed(last.p_w.y, 6).text(" ").fixed(last.p_w.z, 6).text(" ").fixed(att.yaw, 6).text(" ")

@@ -31,7 +31,7 @@ void check(const PaperTracker& tracker, const TrackerOutput& out) {
   const double qn = double(q.w) * q.w + double(q.x) * q.x + double(q.y) * q.y + double(q.z) * q.z;
   if (!(std::fabs(qn - 1) < 1e-3)) violated("attitude is not a unit quaternion", n);
   if (!std::isfinite(p.t_s)) violated("non-finite pose time", n);
-  if (!(out.dt_s >= 0 && out.dt_s <= tracker.settings().max_dt_s)) violated("dt out of range", n);
+  if (!(out.dt_s >= 0 && out.dt_s <= tracker.settings().gate.max_dt_s)) violated("dt out of range", n);
   if (out.step_ended && (!out.step.p_end_w.is_finite() || !out.step.velocity_error_w.is_finite()))
     violated("non-finite step", n);
 }

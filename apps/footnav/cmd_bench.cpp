@@ -47,7 +47,7 @@ constexpr double kRate_hz = 400;  // Hz, the rate of the specification's one-hou
 
 struct BenchArgs {
   std::string json_path;
-  std::string method = "eskf";  // of the end-to-end run: track's default
+  std::string method;  // of the end-to-end run
   double min_time_s = 0.3;      // s of CPU time per measurement (the fastest repetition counts)
   bool memory = false;
   double memory_hours = 24;
@@ -83,11 +83,13 @@ double fastest_s(double min_time_s, const std::function<void()>& f) {
   return best;
 }
 
-template <class Tracker>
-double tracker_rate(const std::vector<core::ImuSample>& w, double min_time_s, double* sink) {
+/// push() of a registered method, through the registry's factory as every consumer makes it.
+double method_rate(const pipeline::MethodInfo& method, const std::vector<core::ImuSample>& w, double min_time_s,
+                   double* sink) {
+  const pipeline::TrackOptions options;
   const double s = fastest_s(min_time_s, [&] {
-    Tracker tracker;
-    for (const core::ImuSample& x : w) *sink += double(tracker.push(x).pose.p_w.x);
+    const std::unique_ptr<pipeline::MethodTracker> tracker = method.make(options);
+    for (const core::ImuSample& x : w) *sink += double(tracker->push(x).pose.p_w.x);
   });
   return double(w.size()) / s;
 }
@@ -241,8 +243,13 @@ int run_bench(const BenchArgs& a) {
       return 1;
     }
     const double t = a.min_time_s;
-    const double paper = tracker_rate<core::PaperTracker>(w, t, &sink);
-    const double eskf = tracker_rate<core::EskfTracker>(w, t, &sink);
+    nlohmann::json rates;
+    for (const pipeline::MethodInfo& m : pipeline::methods()) {
+      if (m.offline) continue;
+      const double rate = method_rate(m, w, t, &sink);
+      rates[std::string(m.name)] = rate;
+      fmt::print("method {:<16} {:>12.0f} samples/s\n", m.name, rate);
+    }
     // The smoother: the forward pass recording its states, then the backward pass.
     pipeline::RtsSmoother recorded;
     const double forward_s = fastest_s(t, [&] {
@@ -250,16 +257,13 @@ int run_bench(const BenchArgs& a) {
       recorded = pipeline::RtsSmoother();
       recorded.reserve(w.size());
       for (const core::ImuSample& x : w)
-        if (tracker.push(x).filter_running) recorded.push(tracker.filter());
+        if (tracker.push(x).advanced) recorded.push(tracker.filter());
     });
     const double backward_s = fastest_s(t, [&] { sink += double(recorded.smooth().size()); });
     const double smooth = double(w.size()) / (forward_s + backward_s);
-    doc["paper_samples_per_s"] = paper;
-    doc["eskf_samples_per_s"] = eskf;
+    doc["method_samples_per_s"] = rates;
     doc["eskf_smooth_samples_per_s"] = smooth;
-    fmt::print("paper method push()     {:>12.0f} samples/s\n", paper);
-    fmt::print("eskf push()             {:>12.0f} samples/s\n", eskf);
-    fmt::print("eskf + RTS smoother     {:>12.0f} samples/s\n", smooth);
+    fmt::print("method {:<16} {:>12.0f} samples/s (forward pass and RTS smoother)\n", "eskf-smooth", smooth);
 
     nlohmann::json detectors;
     detectors["paper-gait"] = detector_rate<core::GaitDetector>(w, core::GaitDetectorSettings{}, t, &sink);
@@ -352,9 +356,7 @@ void add_bench(CLI::App& app, int* status) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Measure the speed of this build: trackers, detectors, readers, track end to end");
   cmd->add_option("--json", args->json_path, "Write the figures as JSON");
-  cmd->add_option("--method", args->method, "Method of the end-to-end track runs")
-      ->check(CLI::IsMember(pipeline::method_names()))
-      ->capture_default_str();
+  add_method_option(cmd, &args->method)->description("Method of the end-to-end track runs (as footnav track)");
   cmd->add_option("--min-time", args->min_time_s, "s of CPU time per measurement (the fastest repetition counts)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

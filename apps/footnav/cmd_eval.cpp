@@ -12,6 +12,7 @@
 #include "footnav/eval/manifest.hpp"
 #include "footnav/eval/results.hpp"
 #include "footnav/eval/run_manifest.hpp"
+#include "reader_options.hpp"
 #include "footnav/eval/sim_truth.hpp"
 #include "footnav/eval/stance.hpp"
 #include "footnav/io/atomic_file.hpp"
@@ -29,7 +30,7 @@ struct EvalArgs {
   std::string trajectory;
   std::string truth;
   std::string manifest;
-  std::string method = "paper";
+  std::string method;
   bool smooth = false;
   std::vector<std::string> compare;  ///< methods shown side by side
   std::string json;
@@ -189,9 +190,7 @@ void add_eval(CLI::App& app, int* status) {
       ->check(CLI::ExistingFile);
   sub->add_option("--manifest", args->manifest, "Recordings manifest (footnav-manifest/1)")
       ->check(CLI::ExistingFile);
-  sub->add_option("--method", args->method, "Tracking method for --manifest (footnav track --help)")
-      ->check(CLI::IsMember(pipeline::method_names()))
-      ->capture_default_str();
+  add_method_option(sub, &args->method);
   sub->add_flag("--smooth", args->smooth, "With --method eskf: the RTS-smoothed ESKF (eskf-smooth)");
   sub->add_option("--compare", args->compare,
                   "Methods to run side by side, one column each (e.g. paper,eskf,eskf-smooth)")

@@ -25,7 +25,7 @@ struct ReportArgs {
   std::string truth;
   std::string title;
   std::string mag_cal_path;
-  std::string method = "paper";
+  std::string method;
   bool no_mag = false;
   bool quiet = false;
   io::ReadOptions read;
@@ -107,8 +107,7 @@ void add_report(CLI::App& app, int* status) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--title", args->title, "Page title (default: the recording's file name)");
   cmd->add_option("--mag-cal", args->mag_cal_path, "Magnetometer calibration JSON (footnav calibrate-mag)");
-  cmd->add_option("--method", args->method, "Estimation method (as footnav track)")
-      ->capture_default_str();
+  add_method_option(cmd, &args->method);
   cmd->add_flag("--no-mag", args->no_mag, "Ignore the magnetometer: heading from the gyro alone");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   add_reader_options(cmd, &args->read);

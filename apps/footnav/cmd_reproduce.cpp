@@ -75,6 +75,7 @@ Run run_one(const std::string& id, uint64_t seed, double rate_hz, core::MagCalib
   for (const core::ImuSample& s : cal_sim.simulation.samples)
     if (s.has_mag) calibrator.update(s.mag_b);
   pipeline::TrackOptions options;
+  options.method = "paper";  // the paper's experiments, by the paper's method
   if (calibrator.ready()) options.mag_calibration = calibrator.calibration(model);
 
   const pipeline::TrackResult comp = pipeline::track(walk.simulation.samples, options);

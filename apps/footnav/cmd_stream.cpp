@@ -17,14 +17,17 @@
 #include <cstdio>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "commands.hpp"
-#include "footnav/core/eskf_tracker.hpp"
-#include "footnav/core/paper_tracker.hpp"
 #include "footnav/io/raw_counts_csv.hpp"
+#include "footnav/pipeline/methods.hpp"
+#include "footnav/pipeline/summary_json.hpp"
+#include "footnav/pipeline/track.hpp"
 #include "json_output.hpp"
+#include "reader_options.hpp"
 #include "stream_input.hpp"
 
 namespace footnav::app {
@@ -38,7 +41,7 @@ struct StreamArgs {
   std::string input;   // "-" for standard input
   std::string device;  // serial port
   int baud = 115200;
-  std::string method = "paper";
+  std::string method;
   double timeout_s = 2.0;
   double position_interval_s = 1.0;
   double max_jump_s = 1.0;
@@ -58,64 +61,6 @@ void emit(const nlohmann::json& j) {
   std::fwrite(s.data(), 1, s.size(), stdout);
   std::fflush(stdout);  // live: a step must not wait in a buffer
 }
-
-/// The two causal trackers behind one face: push a sample, get the pose and maybe a step.
-class LiveTracker {
- public:
-  struct Out {
-    core::Pose pose;
-    bool final = true;
-    bool step_ended = false;
-    core::StepEvent step;
-  };
-
-  LiveTracker(const std::string& method, const core::PaperTrackerSettings& paper,
-              const core::EskfTrackerSettings& eskf) {
-    if (method == "eskf") eskf_.emplace(eskf);
-    else paper_.emplace(paper);
-  }
-
-  Out push(const core::ImuSample& s) {
-    Out o;
-    if (paper_) {
-      const core::TrackerOutput r = paper_->push(s);
-      o.pose = r.pose;
-      o.final = r.pose_final;
-      o.step_ended = r.step_ended;
-      o.step = r.step;
-    } else {
-      const core::EskfTrackerOutput r = eskf_->push(s);
-      o.pose = r.pose;
-      o.step_ended = r.step_ended;
-      o.step = r.step;
-    }
-    return o;
-  }
-
-  nlohmann::json faults_json() const {
-    nlohmann::json j;
-    if (paper_) {
-      const core::TrackerFaults& f = paper_->faults();
-      j = {{"nonfinite_samples", f.nonfinite_samples}, {"nonfinite_mag", f.nonfinite_mag},
-           {"repeated_timestamps", f.repeated_timestamps},
-           {"backward_timestamps", f.backward_timestamps}, {"gaps", f.gaps},
-           {"out_of_range_samples", f.out_of_range_samples},
-           {"out_of_range_mag", f.out_of_range_mag}, {"saturated_samples", f.saturated_samples},
-           {"attitude_resets", f.attitude_resets}};
-    } else {
-      const core::EskfTrackerFaults& f = eskf_->faults();
-      j = {{"nonfinite_samples", f.nonfinite_samples},
-           {"repeated_timestamps", f.repeated_timestamps},
-           {"backward_timestamps", f.backward_timestamps}, {"gaps", f.gaps},
-           {"rejected_updates", f.rejected_updates}};
-    }
-    return j;
-  }
-
- private:
-  std::optional<core::PaperTracker> paper_;
-  std::optional<core::EskfTracker> eskf_;
-};
 
 /// Samples whose clock jumps (garbage that parsed, or a device that restarted): one jump is
 /// held back; if the next sample continues from it the clock really restarted, else it was
@@ -199,16 +144,21 @@ int run_stream(const StreamArgs& a) {
                  "footnav stream: --mag-lsb-per-gauss must be 1370, 1090, 820, 660, 440, 390, 330 or 230\n");
     return 2;
   }
-  core::PaperTrackerSettings paper;
-  core::EskfTrackerSettings eskf;
-  paper.use_magnetometer = !a.no_mag;
+  pipeline::TrackOptions options;
+  options.method = a.method;
+  options.use_magnetometer = !a.no_mag;
   if (!a.mag_cal_path.empty()) {
     auto cal = read_mag_calibration(a.mag_cal_path);
     if (!cal) {
       std::fprintf(stderr, "footnav stream: %s\n", cal.error().to_string().c_str());
       return 1;
     }
-    paper.mag_calibration = cal.value();
+    options.mag_calibration = cal.value();
+  }
+  const pipeline::MethodInfo* method = pipeline::find_method(a.method);
+  if (method == nullptr || method->offline) {
+    std::fprintf(stderr, "footnav stream: --method must be %s\n", pipeline::method_list_text(true).c_str());
+    return 2;
   }
 
   int fd = STDIN_FILENO;
@@ -231,7 +181,7 @@ int run_stream(const StreamArgs& a) {
   ::sigaction(SIGINT, &sa, &old_int);
   ::sigaction(SIGTERM, &sa, &old_term);
 
-  LiveTracker tracker(a.method, paper, eskf);
+  const std::unique_ptr<pipeline::MethodTracker> tracker = method->make(options);
   io::RawCountsParser parser(config);
   LineAssembler lines;
   ClockGate gate(a.max_jump_s);
@@ -245,16 +195,7 @@ int run_stream(const StreamArgs& a) {
         {"method", a.method},
         {"timeout_s", a.timeout_s}});
 
-  auto on_sample = [&](const core::ImuSample& s) {
-    const LiveTracker::Out o = tracker.push(s);
-    if (samples == 0) {
-      first_t_s = s.t_s;
-      next_position_t_s = std::floor(s.t_s / a.position_interval_s + 1) * a.position_interval_s;
-    }
-    ++samples;
-    last_t_s = s.t_s;
-    last_pose = o.pose;
-    last_final = o.final;
+  auto on_step = [&](const core::TrackerOutput& o) {
     if (o.step_ended) {
       ++steps;
       const core::Vec3 d = o.step.p_end_w - o.step.p_start_w;
@@ -268,11 +209,23 @@ int run_stream(const StreamArgs& a) {
             {"height_class", o.step.height_class},
             {"length_m", std::sqrt(double(d.squared_norm()))}});
     }
+  };
+  auto on_sample = [&](const core::ImuSample& s) {
+    const core::TrackerOutput o = tracker->push(s);
+    if (samples == 0) {
+      first_t_s = s.t_s;
+      next_position_t_s = std::floor(s.t_s / a.position_interval_s + 1) * a.position_interval_s;
+    }
+    ++samples;
+    last_t_s = s.t_s;
+    last_pose = o.pose;
+    last_final = o.pose_final;
+    on_step(o);
     if (s.t_s >= next_position_t_s) {
       emit({{"type", "position"},
             {"t_s", o.pose.t_s},
             {"p_w", vec_json(o.pose.p_w)},
-            {"final", o.final},
+            {"final", o.pose_final},
             {"steps", steps}});
       next_position_t_s =
           std::floor(s.t_s / a.position_interval_s + 1) * a.position_interval_s;
@@ -333,6 +286,7 @@ int run_stream(const StreamArgs& a) {
     lines.feed(buf, size_t(n), on_line);
   }
   lines.finish(on_line);
+  on_step(tracker->finish());  // the last step, if it waited for its stance to end
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
   if (fd != STDIN_FILENO) ::close(fd);
@@ -357,7 +311,7 @@ int run_stream(const StreamArgs& a) {
         {"saturated_samples", parser.saturated_samples()},
         {"mag_overflows", parser.mag_overflows()},
         {"timeouts", timeouts},
-        {"faults", tracker.faults_json()},
+        {"faults", pipeline::faults_json(tracker->faults())},
         {"max_rss_kb", max_rss_kb()}});
   return std::strcmp(end, "error") == 0 ? 1 : 0;
 }
@@ -379,9 +333,7 @@ void add_stream(CLI::App& app, int* status) {
           return std::string("not a number");
         }
       });
-  cmd->add_option("--method", args->method, "Causal tracker: paper (Zheng & Peng 2016) or eskf")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"paper", "eskf"}));
+  add_method_option(cmd, &args->method, true);
   cmd->add_option("--timeout", args->timeout_s, "s of silence before saying the device stopped (0: never)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

@@ -25,10 +25,11 @@ struct TrackArgs {
   std::string summary_path;
   std::string plot_path;
   std::string mag_cal_path;
-  std::string method = "eskf";  // the best causal method
+  std::string method;
   bool smooth = false;
   bool no_mag = false;
   bool quiet = false;
+  bool list_methods = false;
   io::ReadOptions read;
 };
 
@@ -113,8 +114,6 @@ int run_track(const TrackArgs& a) {
     nlohmann::json doc = summary;
     doc["input"]["path"] = a.input;
     doc["input"]["format"] = rec.value().format;
-    doc["method"] = a.method;
-    doc["smooth"] = a.smooth;
     if (auto st = write_json_file(a.summary_path, doc); !st.ok()) {
       print_error(st.error().to_string());
       return 1;
@@ -145,10 +144,11 @@ int run_track(const TrackArgs& a) {
     fmt::print("\n");
     if (smoother_bytes > 0)
       fmt::print("smoother: held {:.1f} MB for the whole walk\n", double(smoother_bytes) / 1e6);
-    const auto& f = s.faults;
-    if (f.nonfinite_samples + f.nonfinite_mag + f.repeated_timestamps + f.backward_timestamps + f.gaps > 0)
-      fmt::print("bridged: {} non-finite samples, {} non-finite magnetometer, {} repeated and {} backward timestamps, {} gaps\n",
-                 f.nonfinite_samples, f.nonfinite_mag, f.repeated_timestamps, f.backward_timestamps, f.gaps);
+    std::string faults;
+    core::visit_faults(s.faults, [&faults](const char* name, uint32_t n) {
+      if (n > 0) faults += fmt::format("{}{} {}", faults.empty() ? "" : ", ", n, name);
+    });
+    if (!faults.empty()) fmt::print("faults: {}\n", faults);
   }
   return 0;
 }
@@ -158,7 +158,7 @@ int run_track(const TrackArgs& a) {
 void add_track(CLI::App& app, int* status) {
   auto args = std::make_shared<TrackArgs>();
   CLI::App* cmd = app.add_subcommand("track", "Track a recording: trajectory, steps and summary");
-  cmd->add_option("recording", args->input, "Recording file")->required();
+  CLI::Option* recording = cmd->add_option("recording", args->input, "Recording file");
   cmd->add_option("-o,--output", args->trajectory_path,
                   "Trajectory CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step");
   cmd->add_option("--steps", args->steps_path, "Steps CSV: one row per detected step");
@@ -166,16 +166,26 @@ void add_track(CLI::App& app, int* status) {
   cmd->add_option("--plot", args->plot_path,
                   "SVG plot: top view with the steps, and the height profile with the floors");
   cmd->add_option("--mag-cal", args->mag_cal_path, "Magnetometer calibration JSON (footnav calibrate-mag)");
-  cmd->add_option("--method", args->method,
-                  "Estimation method: eskf (zero-velocity-aided error-state Kalman filter), paper "
-                  "(Zheng & Peng 2016), eskf-smooth, or eskf-shoe|are|mag|mv|paperzv (detector variants)")
-      ->check(CLI::IsMember(pipeline::method_names()))
-      ->capture_default_str();
+  add_method_option(cmd, &args->method);
+  cmd->add_flag("--list-methods", args->list_methods, "Print every method (name<TAB>description), the default first")
+      ->excludes(recording);
   cmd->add_flag("--smooth", args->smooth, "Rauch-Tung-Striebel smoothing of an ESKF method (offline)");
   cmd->add_flag("--no-mag", args->no_mag, "Ignore the magnetometer: heading from the gyro alone");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
   add_reader_options(cmd, &args->read);
-  cmd->callback([args, status] { *status = run_track(*args); });
+  cmd->callback([args, status] {
+    if (args->list_methods) {
+      for (const pipeline::MethodInfo& m : pipeline::methods()) fmt::print("{}\t{}\n", m.name, m.description);
+      *status = 0;
+      return;
+    }
+    if (args->input.empty()) {
+      print_error("track: a recording file is required (or --list-methods)");
+      *status = 2;
+      return;
+    }
+    *status = run_track(*args);
+  });
 }
 
 }  // namespace footnav::app

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "footnav/io/atomic_file.hpp"
+#include "footnav/pipeline/summary_json.hpp"
 
 namespace footnav::app {
 
@@ -17,19 +18,7 @@ io::Status write_json_file(const std::string& path, const nlohmann::json& doc) {
 }
 
 nlohmann::json summary_json(const pipeline::Summary& s, const io::ReadStats* stats) {
-  nlohmann::json j;
-  j["samples"] = s.samples;
-  j["duration_s"] = s.duration_s;
-  j["steps"] = s.steps;
-  j["distance_2d_m"] = s.distance_2d_m;
-  j["final_position_m"] = {s.final_position_m[0], s.final_position_m[1], s.final_position_m[2]};
-  j["return_error_2d_m"] = s.return_error_2d_m;
-  j["return_error_3d_m"] = s.return_error_3d_m;
-  j["faults"] = {{"nonfinite_samples", s.faults.nonfinite_samples},
-                 {"nonfinite_mag", s.faults.nonfinite_mag},
-                 {"repeated_timestamps", s.faults.repeated_timestamps},
-                 {"backward_timestamps", s.faults.backward_timestamps},
-                 {"gaps", s.faults.gaps}};
+  nlohmann::json j = pipeline::summary_json(s);
   if (stats) {
     j["input"] = {{"repeated_timestamps", stats->repeated_timestamps},
                   {"gaps", stats->gaps},

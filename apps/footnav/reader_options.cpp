@@ -21,6 +21,17 @@ void add_reader_options(CLI::App* cmd, io::ReadOptions* o) {
   cmd->add_option("--rate", o->rate_hz, "generic-csv: sample rate (Hz) when there is no time column");
 }
 
+CLI::Option* add_method_option(CLI::App* cmd, std::string* method, bool causal_only) {
+  *method = pipeline::default_method();
+  std::string names;
+  for (const std::string& n : pipeline::method_names(causal_only)) names += (names.empty() ? "" : ", ") + n;
+  return cmd
+      ->add_option("--method", *method,
+                   "Tracking method: " + names + " (footnav track --list-methods says what each is)")
+      ->check(CLI::IsMember(pipeline::method_names(causal_only)))
+      ->capture_default_str();
+}
+
 bool tracking_options(const std::string& method, bool no_mag, const std::string& mag_cal_path,
                       pipeline::TrackOptions* options) {
   options->method = method;

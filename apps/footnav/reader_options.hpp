@@ -10,6 +10,9 @@ namespace footnav::app {
 
 void add_reader_options(CLI::App* cmd, io::ReadOptions* options);
 
+/// --method, from the method registry with its default; causal_only: the methods a stream can run.
+CLI::Option* add_method_option(CLI::App* cmd, std::string* method, bool causal_only = false);
+
 /// Tracking options shared by track and report: the method, the magnetometer switch and an
 /// optional calibration file. Prints the error and returns false when the file is bad.
 bool tracking_options(const std::string& method, bool no_mag, const std::string& mag_cal_path,

@@ -5,12 +5,13 @@ frame is ENU (z up, origin at the first sample); quaternions are Hamilton, w fir
 body frame to the world (q_b_to_w); the accelerometer reads specific force (+g up at rest).
 
     rec = footnav.read("walk.csv")
-    res = footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, method="paper")
+    res = footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, method="eskf")
     res.position          # (N, 3) m, ENU
     res.steps["p_end_w"]  # (K, 3) m, where each step ended
 """
 
 from ._core import (
+    DEFAULT_METHOD,
     FORMATS,
     METHODS,
     STEP_DTYPE,
@@ -19,11 +20,14 @@ from ._core import (
     TrackResult,
     default_settings,
     evaluate,
+    method_descriptions,
+    methods,
     read,
     track,
 )
 
 __all__ = [
+    "DEFAULT_METHOD",
     "FORMATS",
     "METHODS",
     "STEP_DTYPE",
@@ -32,6 +36,8 @@ __all__ = [
     "TrackResult",
     "default_settings",
     "evaluate",
+    "method_descriptions",
+    "methods",
     "read",
     "track",
 ]

@@ -14,7 +14,16 @@ STEP_DTYPE: np.dtype[np.void]
 0 level), heading_rad (rad)."""
 
 METHODS: list[str]
-"""Accepted method names: paper, eskf, eskf-smooth, eskf-shoe, eskf-are, eskf-mag, eskf-mv, eskf-paperzv."""
+"""The method names, the default first: the list of methods()."""
+
+DEFAULT_METHOD: str
+"""The default of every call: the most accurate causal method."""
+
+def methods() -> list[str]:
+    """The tracking methods, the default first (as `footnav track --list-methods`)."""
+
+def method_descriptions() -> dict[str, str]:
+    """{name: one-line description} of every method, in the order of methods()."""
 
 FORMATS: list[str]
 """Recording formats footnav.read knows (besides "auto")."""
@@ -68,7 +77,7 @@ def track(
     accel: ArrayLike,
     gyro: ArrayLike,
     mag: Optional[ArrayLike] = None,
-    method: str = "paper",
+    method: str = "eskf",
     *,
     check_finite: bool = True,
     **settings: Any,
@@ -92,10 +101,10 @@ def read(
 ) -> Recording:
     """Reads a recording as `footnav track` does. Raises ValueError "file:line:column: ..."."""
 
-def evaluate(manifest_path: str, method: str = "paper", *, jobs: int = 0) -> dict[str, Any]:
+def evaluate(manifest_path: str, method: str = "eskf", *, jobs: int = 0) -> dict[str, Any]:
     """The document of `footnav eval --manifest PATH --json`."""
 
-def default_settings(method: str = "paper") -> dict[str, Union[float, bool, str, None]]:
+def default_settings(method: str = "eskf") -> dict[str, Union[float, bool, str, None]]:
     """Every setting keyword of `method` with its default."""
 
 class Tracker:
@@ -103,7 +112,7 @@ class Tracker:
 
     def __init__(
         self,
-        method: str = "paper",
+        method: str = "eskf",
         *,
         check_finite: bool = True,
         keep_history: bool = True,
@@ -119,6 +128,8 @@ class Tracker:
     ) -> npt.NDArray[np.void]:
         """One sample (t scalar, (3,) vectors) or a block ((N,), (N, 3)); returns the steps
         (STEP_DTYPE) that ended within them."""
+    def finish(self) -> npt.NDArray[np.void]:
+        """The end of the input: the last step (STEP_DTYPE) if it waited for its stance to end."""
     def result(self) -> TrackResult:
         """Everything pushed so far, final poses (needs keep_history=True)."""
     def pose(self) -> dict[str, Any]:

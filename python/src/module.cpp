@@ -111,6 +111,16 @@ PYBIND11_MODULE(_core, m) {
   register_step_dtype();
   m.attr("STEP_DTYPE") = py::dtype::of<StepRecord>();
   m.attr("METHODS") = py::cast(pipeline::method_names());
+  m.attr("DEFAULT_METHOD") = pipeline::default_method();
+  m.def("methods", [] { return pipeline::method_names(); },
+        "The tracking methods, the default (the most accurate causal method) first: the list of "
+        "`footnav track --list-methods`.");
+  m.def("method_descriptions", [] {
+        py::dict d;
+        for (const pipeline::MethodInfo& mi : pipeline::methods())
+          d[py::str(std::string(mi.name))] = std::string(mi.description);
+        return d;
+      }, "{name: one-line description} of every method, in the order of methods().");
   m.attr("FORMATS") = py::cast(io::format_names());
 
   py::class_<PyTrackResult>(m, "TrackResult", R"doc(
@@ -158,13 +168,13 @@ A recording as footnav reads it, in SI units and the sensor's body frame:
       });
 
   m.def("track", &track, py::arg("t"), py::arg("accel"), py::arg("gyro"), py::arg("mag") = py::none(),
-        py::arg("method") = "paper", py::kw_only(), py::arg("check_finite") = true, R"doc(
+        py::arg("method") = pipeline::default_method(), py::kw_only(), py::arg("check_finite") = true, R"doc(
 Tracks a whole recording in C++ and returns a footnav.TrackResult.
 
 t (N,) s; accel (N, 3) m/s^2, specific force in the body frame (+g up at rest); gyro (N, 3)
 rad/s, body frame; mag (N, 3) uT, body frame, or None.
-method: one of footnav.METHODS ("paper": Zheng & Peng 2016; "eskf": ZUPT-aided error-state
-Kalman filter; "eskf-smooth": the same, RTS-smoothed; "eskf-<detector>").
+method: one of footnav.methods(), the default first (footnav.method_descriptions() says what
+each is).
 check_finite: raise ValueError on NaN/Inf in t, accel or gyro (False: the tracker skips such
 samples and counts them in summary["faults"]). A NaN magnetometer row is always allowed.
 settings: keyword arguments named as the C++ settings fields, nested ones joined by "_"
@@ -173,7 +183,7 @@ with their defaults. Also use_magnetometer, smooth and mag_calibration (the dict
 `footnav calibrate-mag`). Unknown names, wrong shapes and bad values raise ValueError.
 )doc");
   m.def("_core_seconds", &core_seconds, py::arg("t"), py::arg("accel"), py::arg("gyro"),
-        py::arg("mag") = py::none(), py::arg("method") = "paper",
+        py::arg("mag") = py::none(), py::arg("method") = pipeline::default_method(),
         "Seconds of the C++ pipeline alone on these samples (for bench_overhead.py).");
   m.def("read", &read_file, py::arg("path"), py::arg("format") = "auto", py::arg("sensor") = py::none(),
         py::kw_only(), py::arg("columns") = "", py::arg("accel_unit") = "m/s2", py::arg("gyro_unit") = "rad/s",
@@ -187,13 +197,13 @@ generic-csv only: columns ("t=0,ax=1,ay=2,az=3,gx=4,gy=5,gz=6[,mx=7,my=8,mz=9]")
 (Hz, without a time column), time_scale (s per unit of the time column).
 Raises ValueError "file:line:column: what was expected" when the file cannot be read.
 )doc");
-  m.def("evaluate", &evaluate, py::arg("manifest_path"), py::arg("method") = "paper", py::kw_only(),
+  m.def("evaluate", &evaluate, py::arg("manifest_path"), py::arg("method") = pipeline::default_method(), py::kw_only(),
         py::arg("jobs") = 0u, R"doc(
 Evaluates every recording of a manifest (schema footnav-manifest/1) against its truth and
 returns the document of `footnav eval --manifest PATH --json`: {"method", "recordings":
 [{"id", "metrics": {name: value}, "error": None or str}]}. jobs: threads (0: all cores).
 )doc");
-  m.def("default_settings", &default_settings, py::arg("method") = "paper",
+  m.def("default_settings", &default_settings, py::arg("method") = pipeline::default_method(),
         "Every setting keyword `method` accepts, with its default (units in the names).");
   register_tracker(m);
 }

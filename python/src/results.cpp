@@ -5,6 +5,8 @@
 #include <limits>
 #include <type_traits>
 
+#include "footnav/pipeline/summary_json.hpp"
+
 namespace footnav::python {
 
 namespace {
@@ -48,28 +50,8 @@ py::array steps_array(const std::vector<core::StepEvent>& steps) {
 }
 
 py::dict summary_dict(const pipeline::Summary& s) {
-  py::dict d;
-  d["samples"] = s.samples;
-  d["duration_s"] = s.duration_s;
-  d["steps"] = s.steps;
-  d["distance_2d_m"] = s.distance_2d_m;
-  d["final_position_m"] = py::make_tuple(s.final_position_m[0], s.final_position_m[1], s.final_position_m[2]);
-  d["return_error_2d_m"] = s.return_error_2d_m;
-  d["return_error_3d_m"] = s.return_error_3d_m;
-  py::dict f;
-  f["nonfinite_samples"] = s.faults.nonfinite_samples;
-  f["nonfinite_mag"] = s.faults.nonfinite_mag;
-  f["repeated_timestamps"] = s.faults.repeated_timestamps;
-  f["backward_timestamps"] = s.faults.backward_timestamps;
-  f["gaps"] = s.faults.gaps;
-  f["out_of_range_samples"] = s.faults.out_of_range_samples;
-  f["out_of_range_mag"] = s.faults.out_of_range_mag;
-  f["saturated_samples"] = s.faults.saturated_samples;
-  f["attitude_resets"] = s.faults.attitude_resets;
-  d["faults"] = f;
-  d["c1_segments"] = s.c1_segments;
-  d["c2_segments"] = s.c2_segments;
-  return d;
+  // The very document of `footnav track --summary`, through the same writer.
+  return py::module_::import("json").attr("loads")(pipeline::summary_json(s).dump());
 }
 
 namespace {

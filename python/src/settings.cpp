@@ -33,6 +33,17 @@ void visit_detector(const std::string& prefix, core::ZeroVelocityDetectorSetting
   v(prefix + "min_swing_peak_rate_rad_s", d.min_swing_peak_rate_rad_s);
 }
 
+/// The sample gate's fields, by their own names (shared by every method).
+template <class V>
+void visit_gate(core::SampleGateSettings& g, V&& v) {
+  v("max_dt_s", g.max_dt_s);
+  v("accel_limit_mps2", g.accel_limit_mps2);
+  v("gyro_limit_rad_s", g.gyro_limit_rad_s);
+  v("mag_limit_uT", g.mag_limit_uT);
+  v("accel_full_scale_mps2", g.accel_full_scale_mps2);
+  v("gyro_full_scale_rad_s", g.gyro_full_scale_rad_s);
+}
+
 /// Calls v(name, field) for every field of the paper's settings, in the header's order.
 /// mag_calibration and use_magnetometer are TrackOptions' own (see apply_settings).
 template <class V>
@@ -70,12 +81,7 @@ void visit(core::PaperTrackerSettings& s, V&& v) {
   v("init_duration_s", s.init_duration_s);
   v("init_gyro_bias_from_stillness", s.init_gyro_bias_from_stillness);
   v("init_min_duration_s", s.init_min_duration_s);
-  v("max_dt_s", s.max_dt_s);
-  v("accel_limit_mps2", s.accel_limit_mps2);
-  v("gyro_limit_rad_s", s.gyro_limit_rad_s);
-  v("mag_limit_uT", s.mag_limit_uT);
-  v("accel_full_scale_mps2", s.accel_full_scale_mps2);
-  v("gyro_full_scale_rad_s", s.gyro_full_scale_rad_s);
+  visit_gate(s.gate, v);
   v("relevel_after_s", s.relevel_after_s);
   v("mag_norm_tolerance", s.mag_norm_tolerance);
   v("mag_dip_tolerance_rad", s.mag_dip_tolerance_rad);
@@ -111,7 +117,7 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("init_duration_s", s.init_duration_s);
   v("init_gyro_bias_from_stillness", s.init_gyro_bias_from_stillness);
   v("init_min_duration_s", s.init_min_duration_s);
-  v("max_dt_s", s.max_dt_s);
+  visit_gate(s.gate, v);
 }
 
 // Enum fields travel as the names the command line and the docs use.
@@ -249,15 +255,16 @@ core::MagCalibration mag_calibration_of(py::handle h) {
   return cal;
 }
 
-bool is_eskf(const std::string& method) { return method.rfind("eskf", 0) == 0; }
+bool is_eskf(const std::string& method) {
+  const pipeline::MethodInfo* m = pipeline::find_method(method);
+  return m != nullptr && m->settings == pipeline::SettingsKind::kEskf;
+}
 
 }  // namespace
 
 void check_method(const std::string& method) {
   if (pipeline::is_method(method)) return;
-  std::string names;
-  for (const std::string& n : pipeline::method_names()) names += (names.empty() ? "\"" : ", \"") + n + "\"";
-  throw py::value_error("method: expected one of " + names + ", got \"" + method + "\"");
+  throw py::value_error("method: expected " + pipeline::method_list_text() + ", got \"" + method + "\"");
 }
 
 void apply_settings(const py::dict& kwargs, pipeline::TrackOptions* options) {

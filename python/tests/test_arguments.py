@@ -53,22 +53,22 @@ def test_nan_rejected_with_position():
 def test_unknown_and_bad_settings():
     t, a, g = still_then_walk()
     with pytest.raises(ValueError, match=r'unknown setting "gait_accel_treshold" for method "paper"'):
-        footnav.track(t, a, g, gait_accel_treshold=10.0)
+        footnav.track(t, a, g, method="paper", gait_accel_treshold=10.0)
     # A name of the other method's struct is unknown here too.
     with pytest.raises(ValueError, match=r'unknown setting "filter_gyro_noise_density"'):
         footnav.track(t, a, g, method="paper", filter_gyro_noise_density=1e-3)
     with pytest.raises(ValueError, match="gait_accel_threshold_mps2_sq: expected a finite number"):
-        footnav.track(t, a, g, gait_accel_threshold_mps2_sq=float("nan"))
+        footnav.track(t, a, g, method="paper", gait_accel_threshold_mps2_sq=float("nan"))
     with pytest.raises(ValueError, match="height_enabled: expected True or False"):
-        footnav.track(t, a, g, height_enabled=1)
+        footnav.track(t, a, g, method="paper", height_enabled=1)
     with pytest.raises(ValueError, match="zupt_a: expected a number"):
-        footnav.track(t, a, g, zupt_a="0.2")
+        footnav.track(t, a, g, method="paper", zupt_a="0.2")
     with pytest.raises(ValueError, match=r'heading_outlier_policy: expected one of "clamp", "reject"'):
-        footnav.track(t, a, g, heading_outlier_policy="drop")
+        footnav.track(t, a, g, method="paper", heading_outlier_policy="drop")
     with pytest.raises(ValueError, match=r"method: expected one of"):
         footnav.track(t, a, g, method="kalman")
     with pytest.raises(ValueError, match=r"mag_calibration: expected the keys"):
-        footnav.track(t, a, g, mag_calibration={"offset_uT": [0, 0, 0]})
+        footnav.track(t, a, g, method="paper", mag_calibration={"offset_uT": [0, 0, 0]})
     with pytest.raises(ValueError, match=r"unknown setting"):
         footnav.Tracker("paper", gait_min_stanse_s=0.1)
 
@@ -89,8 +89,8 @@ def test_defaults_are_the_cpp_defaults():
     assert e["zupt_threshold_ratio"] == pytest.approx(0.65) and e["init_gyro_bias_from_stillness"] is False
     t, a, g = still_then_walk()
     # Every default given back explicitly changes nothing.
-    base = footnav.track(t, a, g)
-    same = footnav.track(t, a, g, **{k: v for k, v in d.items() if v is not None})
+    base = footnav.track(t, a, g, method="paper")
+    same = footnav.track(t, a, g, method="paper", **{k: v for k, v in d.items() if v is not None})
     assert np.array_equal(base.position, same.position)
     base_e = footnav.track(t, a, g, method="eskf")
     same_e = footnav.track(t, a, g, method="eskf", **{k: v for k, v in e.items() if v is not None})
@@ -99,10 +99,10 @@ def test_defaults_are_the_cpp_defaults():
 
 def test_a_setting_reaches_the_tracker():
     t, a, g = still_then_walk()
-    moving = footnav.track(t, a, g)
+    moving = footnav.track(t, a, g, method="paper")
     assert moving.summary["steps"] == 1 and not moving.stance.all()
     # A threshold above anything the burst reaches: the foot never leaves stance.
-    still = footnav.track(t, a, g, gait_accel_threshold_mps2_sq=1e6, gait_gyro_threshold_rad_s_sq=1e6)
+    still = footnav.track(t, a, g, method="paper", gait_accel_threshold_mps2_sq=1e6, gait_gyro_threshold_rad_s_sq=1e6)
     assert still.summary["steps"] == 0 and still.stance.all()
 
 

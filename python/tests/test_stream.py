@@ -35,6 +35,7 @@ def stream(rec, method, chunks, **settings):
             returned.append(tr.push(rec.t[sl], rec.accel[sl], rec.gyro[sl], mag))
         start = end
     assert start == len(rec)
+    returned.append(tr.finish())  # the end of the input: the last step, if it waited for its stance
     return tr, np.concatenate(returned), seen
 
 
@@ -45,7 +46,7 @@ def random_chunks(n, seed):
     return sizes
 
 
-@pytest.mark.parametrize("method", ["paper", "paper-adaptive", "eskf"])
+@pytest.mark.parametrize("method", [m for m in footnav.methods() if m != "eskf-smooth"])
 def test_stream_equals_batch(walk, method):
     batch = footnav.track(walk.t, walk.accel, walk.gyro, walk.mag, method=method)
     tr, returned, seen = stream(walk, method, random_chunks(len(walk), 7))
@@ -58,14 +59,13 @@ def test_stream_equals_batch(walk, method):
     assert len(returned) == len(seen) == len(batch.steps) == tr.steps > 5
     assert np.array_equal(returned["t_end_s"], batch.steps["t_end_s"])
     assert [s["index"] for s in seen] == list(range(1, len(seen) + 1))
-    if method.startswith("paper"):
-        # The paper's steps are final when emitted: the very records of the batch call.
-        assert np.array_equal(returned, batch.steps)
-        assert res.summary == batch.summary
+    # Every method's steps are final when emitted: the very records of the batch call.
+    assert np.array_equal(returned, batch.steps)
+    assert res.summary == batch.summary
 
 
 def test_stream_with_magnetometer(walk_mag):
-    batch = footnav.track(walk_mag.t, walk_mag.accel, walk_mag.gyro, walk_mag.mag)
+    batch = footnav.track(walk_mag.t, walk_mag.accel, walk_mag.gyro, walk_mag.mag, method="paper")
     tr, returned, _ = stream(walk_mag, "paper", [1000] * (len(walk_mag) // 1000 + 1))
     assert np.array_equal(tr.result().position, batch.position)
     assert np.array_equal(returned, batch.steps)

@@ -12,6 +12,7 @@ add_library(footnav_core
   mag_calibration.cpp
   mpu6050.cpp
   paper_tracker.cpp
+  sample_gate.cpp
   tilt_compass.cpp
   zero_velocity_detector.cpp
   zupt_smoother.cpp

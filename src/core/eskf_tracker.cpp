@@ -9,8 +9,6 @@ namespace footnav::core {
 
 namespace {
 
-bool finite_sample(const ImuSample& s) { return s.accel_b.is_finite() && s.gyro_b.is_finite(); }
-
 /// Roll and pitch that turn the mean specific force to +z (zero yaw): the first stance.
 Quat attitude_from_gravity(const Vec3& accel_mean_b) {
   const Vec3 up_b = accel_mean_b.normalized();
@@ -21,7 +19,7 @@ Quat attitude_from_gravity(const Vec3& accel_mean_b) {
 }  // namespace
 
 EskfTracker::EskfTracker(const EskfTrackerSettings& settings)
-    : settings_(settings), filter_(settings.filter), detector_(settings.detector) {
+    : settings_(settings), filter_(settings.filter), detector_(settings.detector), gate_(settings.gate) {
   reset();
 }
 
@@ -29,30 +27,32 @@ void EskfTracker::reset() {
   filter_.reset(Quat::identity(), Vec3{});
   detector_.reset();
   diag_ = EskfTrackerDiagnostics{};
-  faults_ = EskfTrackerFaults{};
+  faults_ = TrackerFaults{};
+  gate_.reset();
   init_accel_sum_ = init_gyro_sum_ = Vec3{};
   init_count_ = 0;
   init_still_s_ = 0;
-  have_time_ = false;
-  last_t_s_ = 0;
   samples_ = 0;
   in_swing_ = false;
   steps_ = 0;
   level_ref_valid_ = false;
   level_ref_z_m_ = 0;
   level_active_ = false;
-  step_start_w_ = Vec3{};
+  step_start_w_ = swing_start_w_ = Vec3{};
   step_start_t_s_ = 0;
   step_first_sample_ = 0;
   vz_max_ = vz_min_ = 0;
+  step_pending_ = false;
+  pending_step_ = StepEvent{};
   last_pose_ = Pose{};
+  last_index_ = 0;
 }
 
 void EskfTracker::initialise() {
   const Vec3 a = init_accel_sum_ / real(init_count_);
   const Vec3 w = settings_.init_gyro_bias_from_stillness ? init_gyro_sum_ / real(init_count_) : Vec3{};
   filter_.reset(attitude_from_gravity(a), w);
-  diag_.initialised = true;
+  diag_.common.initialised = true;
   level_ref_valid_ = true;
   level_ref_z_m_ = 0;
   level_active_ = true;  // the start-up stance is the height reference
@@ -108,45 +108,32 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
   }
 }
 
-EskfTrackerOutput EskfTracker::push(const ImuSample& s) {
-  EskfTrackerOutput out;
+TrackerOutput EskfTracker::push(const ImuSample& in) {
+  TrackerOutput out;
   const uint64_t index = samples_++;
+  const GatedSample g = gate_.check(in, &faults_);
+  const ImuSample& s = g.sample;
   out.pose = last_pose_;
   out.pose.t_s = s.t_s;
   out.pose.step = steps_;
-
-  // Time: each sample's own dt, checked.
-  real dt = 0;
-  if (have_time_) {
-    const double d = s.t_s - last_t_s_;
-    if (!(d == d) || d < 0) {
-      ++faults_.backward_timestamps;
-      return out;
-    }
-    if (d == 0) {
-      ++faults_.repeated_timestamps;
-      return out;
-    }
-    dt = real(d);
-    if (dt > settings_.max_dt_s) {
-      ++faults_.gaps;
-      dt = settings_.max_dt_s;
-    }
-  }
-  if (!finite_sample(s)) {
-    ++faults_.nonfinite_samples;
+  // A sample that is not integrated holds the pose (the detector needs an interval).
+  if (!g.first && g.dt_s <= 0) {
+    last_pose_ = out.pose;
+    last_index_ = index;
     return out;
   }
-  const bool first = !have_time_;
-  have_time_ = true;
-  last_t_s_ = s.t_s;
-  if (first) dt = settings_.reference_dt_s;  // the first sample only feeds the detector
+  if (g.first && !g.usable) {
+    last_pose_ = out.pose;
+    last_index_ = index;
+    return out;
+  }
+  const real dt = g.first ? settings_.reference_dt_s : g.dt_s;  // the first sample only feeds the detector
 
   const bool stance = detector_.update(s.accel_b, s.gyro_b, dt);
   const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   diag_.detector = zd;
 
-  if (!diag_.initialised) {
+  if (!diag_.common.initialised) {
     // Start-up: average the first stillness; initialise once long enough, or when the walk starts.
     if (stance) {
       init_accel_sum_ += s.accel_b;
@@ -161,21 +148,32 @@ EskfTrackerOutput EskfTracker::push(const ImuSample& s) {
       init_count_ = 0;
       init_still_s_ = 0;
     }
-    if (!diag_.initialised) {
+    if (!diag_.common.initialised) {
       out.pose.stance = stance;
       last_pose_ = out.pose;
+      last_index_ = index;
       return out;
     }
   }
 
+  // The step that ended at the last stance is final now that the foot moves again.
+  if (!stance && !in_swing_ && step_pending_) {
+    out.step_ended = true;
+    out.step = pending_step_;
+    out.step.p_end_w = last_pose_.p_w;
+    out.step.p_end_sample = last_index_;
+    step_pending_ = false;
+  }
+  const Vec3 p_before_w = last_pose_.p_w;
   filter_.predict(s.accel_b, s.gyro_b, dt);
   out.dt_s = dt;
-  out.filter_running = true;
+  out.advanced = true;
 
   if (!stance) {
     if (!in_swing_) {
       in_swing_ = true;
-      step_start_w_ = filter_.p_w();
+      step_start_w_ = p_before_w;
+      swing_start_w_ = filter_.p_w();
       step_start_t_s_ = s.t_s;
       step_first_sample_ = index;
       vz_max_ = vz_min_ = 0;
@@ -188,19 +186,20 @@ EskfTrackerOutput EskfTracker::push(const ImuSample& s) {
     bool first_stance_sample = false;
     if (in_swing_) {
       in_swing_ = false;
-      const Vec3 moved = filter_.p_w() - step_start_w_;
+      const Vec3 moved = filter_.p_w() - swing_start_w_;
       const bool too_short = std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
       if (zd.in_place_swing) {
         // The foot did not step: it is where the swing began.
-        ++diag_.in_place_swings;
+        ++diag_.common.in_place_swings;
         const real vp = settings_.in_place_position_std_m * settings_.in_place_position_std_m;
-        if (!filter_.update_block(kEskfP, step_start_w_ - filter_.p_w(), {vp, vp, vp}))
+        if (!filter_.update_block(kEskfP, swing_start_w_ - filter_.p_w(), {vp, vp, vp}))
           ++faults_.rejected_updates;
       } else if (zd.short_swing || too_short) {
-        ++diag_.short_swings;
+        ++diag_.common.short_swings;
       } else {
         first_stance_sample = true;
-        StepEvent& e = out.step;
+        StepEvent& e = pending_step_;
+        e = StepEvent{};
         e.index = ++steps_;
         e.t_start_s = step_start_t_s_;
         e.t_end_s = s.t_s;
@@ -216,9 +215,8 @@ EskfTrackerOutput EskfTracker::push(const ImuSample& s) {
     }
     stance_updates(s, dt, first_stance_sample);
     if (first_stance_sample) {
-      out.step_ended = true;
-      out.step.p_end_w = filter_.p_w();
-      out.step.heading_rad = filter_.q_b_to_w().to_euler().yaw;
+      pending_step_.heading_rad = filter_.q_b_to_w().to_euler().yaw;
+      step_pending_ = true;
     }
   }
 
@@ -228,6 +226,20 @@ EskfTrackerOutput EskfTracker::push(const ImuSample& s) {
   out.pose.stance = stance;
   out.pose.step = steps_;
   last_pose_ = out.pose;
+  last_index_ = index;
+  return out;
+}
+
+TrackerOutput EskfTracker::finish() {
+  TrackerOutput out;
+  out.pose = last_pose_;
+  if (step_pending_) {
+    out.step_ended = true;
+    out.step = pending_step_;
+    out.step.p_end_w = last_pose_.p_w;
+    out.step.p_end_sample = last_index_;
+    step_pending_ = false;
+  }
   return out;
 }
 

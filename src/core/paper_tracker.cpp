@@ -15,7 +15,8 @@ PaperTracker::PaperTracker(const PaperTrackerSettings& settings)
       zv_(settings.stance_detector),
       zupt_(settings.zupt),
       height_(settings.height),
-      init_detector_(settings.gait) {
+      init_detector_(settings.gait),
+      gate_(settings.gate) {
   reset();
 }
 
@@ -28,6 +29,7 @@ void PaperTracker::reset() {
   zupt_.begin();
   diag_ = PaperTrackerDiagnostics{};
   faults_ = TrackerFaults{};
+  gate_.reset();
   init_accel_sum_ = init_gyro_sum_ = init_mag_sum_ = Vec3{};
   init_count_ = init_mag_count_ = 0;
   init_still_s_ = init_elapsed_s_ = 0;
@@ -36,11 +38,6 @@ void PaperTracker::reset() {
   mag_ref_dip_sin_ = 0;
   mag_dip_tolerance_cos_ = std::cos(settings_.mag_dip_tolerance_rad);
   mag_ref_valid_ = false;
-  have_time_ = false;
-  last_t_s_ = 0;
-  time_offset_s_ = 0;
-  last_dt_s_ = 0;
-  last_accel_b_ = last_gyro_b_ = Vec3{};
   norm_still_s_ = 0;
   samples_ = 0;
   in_swing_ = false;
@@ -115,7 +112,7 @@ bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   ahrs_.set_gyro_bias(gyro_bias);
   heading_.reset(e.yaw);
   gait_.reset();
-  diag_.initialised = true;
+  diag_.common.initialised = true;
   diag_.gyro_heading_rad = diag_.fused_heading_rad = e.yaw;
   return true;
 }
@@ -158,7 +155,7 @@ void PaperTracker::begin_swing_with_lead() {
   lead_head_ = lead_count_ = 0;
 }
 
-StepEvent PaperTracker::finish_step(double t_s, bool too_brief, bool in_place, StepCorrection* correction) {
+void PaperTracker::finish_step(double t_s, uint64_t index, bool too_brief, bool in_place, TrackerOutput* out) {
   const Vec3 e_v = zupt_.velocity_w();
   const auto& hs = height_.settings();
   int s = 0;
@@ -177,105 +174,59 @@ StepEvent PaperTracker::finish_step(double t_s, bool too_brief, bool in_place, S
   const bool too_short = settings_.adaptive_stance &&
                          std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
   const bool counted = !too_brief && !too_short && !in_place;
-  if (!counted) ++diag_.short_swings;
+  if (in_place) {
+    ++diag_.common.in_place_swings;
+  } else if (!counted) {
+    ++diag_.common.short_swings;
+  }
 
-  StepEvent ev;
-  ev.index = counted ? ++steps_ : steps_;
+  out->swing_ended = true;
+  out->swing.first_sample = step_first_sample_;
+  out->swing.samples = zupt_.samples() - zupt_.lead_samples();  // the provisional poses
+  out->swing.p_start_w = step_start_w_;
+  out->swing.correction = c;
+  p_w_ = p_end;
+  if (!counted) return;
+  StepEvent& ev = out->step;
+  out->step_ended = true;
+  ev.index = ++steps_;
   ev.t_start_s = step_start_t_s_;
   ev.t_end_s = t_s;
   ev.first_sample = step_first_sample_;
-  ev.samples = zupt_.samples() - zupt_.lead_samples();  // the provisional poses
+  ev.samples = out->swing.samples;
   ev.p_start_w = step_start_w_;
-  ev.p_end_w = p_end;
+  ev.p_end_w = p_end;  // the stance holds the foot there
+  ev.p_end_sample = index;
   ev.velocity_error_w = e_v;
   ev.vz_max_mps = zupt_.vz_max_mps();
   ev.vz_min_mps = zupt_.vz_min_mps();
   ev.height_class = s;
   ev.heading_rad = diag_.fused_heading_rad;
-  *correction = c;
-  p_w_ = p_end;
-  return ev;
+}
+
+TrackerOutput PaperTracker::finish() const {
+  TrackerOutput out;
+  out.pose = last_pose_;
+  out.pose_final = !in_swing_;
+  return out;
 }
 
 TrackerOutput PaperTracker::push(const ImuSample& in) {
   TrackerOutput out;
-  ImuSample s = in;
 
-  // Time: the sample's own clock, checked, never assumed. A sample that is not integrated
-  // (dt = 0) still gets a pose, so every sample maps to one pose.
-  real dt = 0;
-  bool usable = true;  // false: the readings carry no information, the state is held
-  if (!std::isfinite(s.t_s)) {
-    ++faults_.nonfinite_samples;
-    usable = false;
-    s.t_s = last_t_s_;
-  } else if (have_time_) {
-    const double d = s.t_s - last_t_s_;
-    if (d < 0) {
-      // The clock went back (a reset or a glitch): restart from it rather than refusing
-      // every later sample; the output clock is shifted so that it never goes back.
-      ++faults_.backward_timestamps;
-      const double offset = time_offset_s_ + (last_t_s_ - s.t_s);
-      if (std::isfinite(offset)) time_offset_s_ = offset;
-    } else if (d == 0) {
-      ++faults_.repeated_timestamps;
-    } else if (!(d <= double(settings_.max_dt_s))) {
-      // A gap: the samples in it are lost; integrate this one over a regular interval
-      // instead of the whole gap (the foot's motion in the gap is unknown either way).
-      ++faults_.gaps;
-      dt = last_dt_s_ > 0 ? last_dt_s_ : settings_.max_dt_s;
-    } else {
-      dt = real(d);
-      if (dt > 0) last_dt_s_ = dt;
-    }
-  }
-  // Readings: NaN/Inf or beyond any sensor's range is a fault, not a measurement. The last
-  // usable readings stand in with dt = 0, so no estimator moves on them.
-  auto beyond = [](const Vec3& v, real limit) {
-    return std::fabs(v.x) > limit || std::fabs(v.y) > limit || std::fabs(v.z) > limit;
-  };
-  if (usable && (!s.accel_b.is_finite() || !s.gyro_b.is_finite())) {
-    ++faults_.nonfinite_samples;
-    usable = false;
-  } else if (usable && (beyond(s.accel_b, settings_.accel_limit_mps2) ||
-                        beyond(s.gyro_b, settings_.gyro_limit_rad_s))) {
-    ++faults_.out_of_range_samples;
-    usable = false;
-  }
-  if (usable) {
-    const real fa = settings_.accel_full_scale_mps2, fg = settings_.gyro_full_scale_rad_s;
-    if ((fa > 0 && beyond(s.accel_b, real(0.999) * fa)) || (fg > 0 && beyond(s.gyro_b, real(0.999) * fg)))
-      ++faults_.saturated_samples;
-    last_accel_b_ = s.accel_b;
-    last_gyro_b_ = s.gyro_b;
-  } else {
-    s.accel_b = last_accel_b_;
-    s.gyro_b = last_gyro_b_;
-    dt = 0;
-  }
-  if (s.has_mag && !s.mag_b.is_finite()) {
-    ++faults_.nonfinite_mag;
-    s.has_mag = false;
-  } else if (s.has_mag && beyond(s.mag_b, settings_.mag_limit_uT)) {
-    ++faults_.out_of_range_mag;
-    s.has_mag = false;
-  }
-  have_time_ = true;
-  last_t_s_ = s.t_s;
+  const GatedSample g = gate_.check(in, &faults_);
+  const ImuSample& s = g.sample;
+  const real dt = g.dt_s;
   out.dt_s = dt;
   const uint64_t index = samples_++;
-  {
-    const double t_out = s.t_s + time_offset_s_;
-    s.t_s = std::isfinite(t_out) && t_out >= last_pose_.t_s ? t_out : last_pose_.t_s;
-  }
 
-  if (!diag_.initialised && !usable) {
+  if (!diag_.common.initialised && !g.usable) {
     out.pose = last_pose_;
     out.pose.t_s = s.t_s;
     last_pose_ = out.pose;
     return out;
   }
-  if (!diag_.initialised) {
+  if (!diag_.common.initialised) {
     if (!initialise_from_stillness(s, dt)) {
       out.pose.t_s = s.t_s;
       out.pose.q_b_to_w = Quat::from_euler(tilt_from_gravity(s.accel_b));
@@ -347,6 +298,7 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
   Pose& pose = out.pose;
   pose.t_s = s.t_s;
   pose.q_b_to_w = q_nav;
+  out.advanced = dt > 0;
   const Vec3 accel_motion_w = accel_w + kGravity_w;
   if (!stance) {
     if (!in_swing_) {
@@ -367,10 +319,7 @@ TrackerOutput PaperTracker::push(const ImuSample& in) {
       in_swing_ = false;
       const bool too_brief = settings_.adaptive_stance && zv_.diagnostics().short_swing;
       const bool in_place = settings_.adaptive_stance && zv_.diagnostics().in_place_swing;
-      const uint32_t steps_before = steps_;
-      out.step = finish_step(s.t_s, too_brief, in_place, &out.correction);
-      out.swing_ended = true;
-      out.step_ended = out.step.index > steps_before;
+      finish_step(s.t_s, index, too_brief, in_place, &out);
     }
     pose.p_w = p_w_;
     pose.v_w = Vec3{};

@@ -34,7 +34,9 @@ Result<MetricList> evaluate_truths(const RecordingEntry& recording,
   MetricList out;
   for (const TruthEntry& truth : recording.truth) {
     if (truth.kind == "closed_loop") {
-      append(&out, to_metric_list(closed_loop_metrics(stances, path_length_2d(steps))));
+      const core::Vec3 start_w = poses.empty() ? core::Vec3{} : poses.front().p_w;
+      const core::Vec3 end_w = poses.empty() ? core::Vec3{} : poses.back().p_w;
+      append(&out, to_metric_list(closed_loop_metrics(start_w, end_w, path_length_2d(steps))));
     } else if (truth.kind == "mocap") {
       Result<Trajectory> ref = truth.source == "pyshoe-mat"
                                    ? read_pyshoe_truth(recording.path)

@@ -22,15 +22,12 @@ void valid_pairs(const std::vector<core::Vec3>& a, const std::vector<core::Vec3>
 }
 }  // namespace
 
-ClosedLoopMetrics closed_loop_metrics(const std::vector<core::Vec3>& stances,
-                                      double path_length_m) {
+ClosedLoopMetrics closed_loop_metrics(const core::Vec3& start_w, const core::Vec3& end_w, double path_length_m) {
   ClosedLoopMetrics m;
   m.path_length_m = path_length_m;
-  if (!stances.empty()) {
-    const core::Vec3 d = stances.back() - stances.front();
-    m.return_error_2d_m = std::hypot(d.x, d.y);
-    m.return_error_3d_m = d.norm();
-  }
+  const core::Vec3 d = end_w - start_w;
+  m.return_error_2d_m = std::hypot(d.x, d.y);
+  m.return_error_3d_m = d.norm();
   m.return_error_pct = path_length_m > 0 ? 100.0 * m.return_error_2d_m / path_length_m : kNan;
   return m;
 }

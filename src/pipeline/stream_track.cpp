@@ -7,28 +7,13 @@
 #include <vector>
 
 #include "footnav/pipeline/rts_smoother.hpp"
+#include "footnav/pipeline/swing_correction.hpp"
 
 namespace footnav::pipeline {
 
 namespace {
 
 double horizontal(const core::Vec3& d) { return std::hypot(double(d.x), double(d.y)); }
-
-/// "eskf", "eskf-<detector>": the detector variant, or false if the name is not an ESKF method.
-bool eskf_detector(const std::string& method, core::ZeroVelocityStatistic* statistic) {
-  using S = core::ZeroVelocityStatistic;
-  if (method == "eskf" || method == "eskf-smooth") return true;
-  static const std::pair<const char*, S> kVariants[] = {
-      {"eskf-shoe", S::kShoe}, {"eskf-are", S::kAre}, {"eskf-mag", S::kMag},
-      {"eskf-mv", S::kMv},     {"eskf-paperzv", S::kPaper}};
-  for (const auto& [name, s] : kVariants) {
-    if (method == name) {
-      *statistic = s;
-      return true;
-    }
-  }
-  return false;
-}
 
 /// Summary figures from the final poses and steps as they go by.
 class SummaryBuilder {
@@ -41,16 +26,14 @@ class SummaryBuilder {
   void step(const core::StepEvent& s) {
     ++sum_.steps;
     sum_.distance_2d_m += horizontal(s.p_end_w - s.p_start_w);
-    last_end_w_ = s.p_end_w;
   }
   Summary& finish() {
     sum_.samples = poses_;
     if (poses_ > 0) {
       sum_.duration_s = last_.t_s - first_.t_s;
       sum_.final_position_m = {double(last_.p_w.x), double(last_.p_w.y), double(last_.p_w.z)};
-      // First stance is the origin; the last stance is where the last step ended.
-      const core::Vec3 end = sum_.steps == 0 ? core::Vec3{} : last_end_w_;
-      const core::Vec3 d = end - first_.p_w;
+      // Where the foot ended against where it started, whatever came after the last step.
+      const core::Vec3 d = last_.p_w - first_.p_w;
       sum_.return_error_2d_m = horizontal(d);
       sum_.return_error_3d_m = std::sqrt(double(d.squared_norm()));
     }
@@ -61,50 +44,28 @@ class SummaryBuilder {
   Summary sum_;
   uint64_t poses_ = 0;
   core::Pose first_, last_;
-  core::Vec3 last_end_w_;
-};
-
-/// Where each ESKF step ended: the foot's position at the last stance sample before the next
-/// step began (the zero-velocity updates have settled by then); the next step starts there.
-/// Fed the poses in order, and each step at the sample where the tracker ended it.
-class EskfStepEnds {
- public:
-  template <class Emit>
-  void step(const core::StepEvent& step, uint64_t index, Emit&& emit) {
-    finish(emit);
-    pending_ = step;
-    search_from_ = index;
-    have_end_ = false;
-  }
-  void pose(uint64_t index, const core::Pose& p) {
-    if (!pending_ || index < search_from_) return;
-    if (index == search_from_ || p.stance) {
-      end_w_ = p.p_w;
-      have_end_ = true;
-    }
-  }
-  template <class Emit>
-  void finish(Emit&& emit) {
-    if (!pending_) return;
-    core::StepEvent& s = *pending_;
-    if (have_end_) s.p_end_w = end_w_;
-    if (have_previous_) s.p_start_w = previous_end_w_;
-    previous_end_w_ = s.p_end_w;
-    have_previous_ = true;
-    emit(s);
-    pending_.reset();
-  }
-
- private:
-  std::optional<core::StepEvent> pending_;
-  uint64_t search_from_ = 0;
-  core::Vec3 end_w_;
-  bool have_end_ = false;
-  core::Vec3 previous_end_w_;
-  bool have_previous_ = false;
 };
 
 }  // namespace
+
+Summary summarize(const std::vector<core::Pose>& poses, const std::vector<core::StepEvent>& steps,
+                  const MethodTracker& tracker, const std::string& method, bool smooth) {
+  SummaryBuilder b;
+  for (const core::Pose& p : poses) b.pose(p);
+  for (const core::StepEvent& s : steps) b.step(s);
+  Summary out = b.finish();
+  add_tracker_figures(tracker, method, smooth, &out);
+  return out;
+}
+
+void add_tracker_figures(const MethodTracker& tracker, const std::string& method, bool smooth, Summary* s) {
+  s->method = method;
+  s->smooth = smooth;
+  s->faults = tracker.faults();
+  s->short_swings = tracker.common_diagnostics().short_swings;
+  s->in_place_swings = tracker.common_diagnostics().in_place_swings;
+  tracker.add_to_summary(s);
+}
 
 struct StreamTracker::Impl {
   TrackOptions options;
@@ -114,10 +75,9 @@ struct StreamTracker::Impl {
   Summary final_summary;
   uint64_t pushed = 0;
   bool finished = false;
+  std::unique_ptr<MethodTracker> tracker;
 
-  // The paper's methods: poses of the swing in progress wait for the step's correction.
-  std::optional<core::PaperTracker> paper;
-  bool paper_uses_mag = false;
+  // Provisional poses (a swing of the paper's chain) wait for their correction.
   struct Pending {
     core::Pose pose;
     core::real dt_s;
@@ -126,14 +86,12 @@ struct StreamTracker::Impl {
   std::deque<Pending> pending;
   uint64_t pending_first = 0;  ///< input index of pending.front()
 
-  // The ESKF methods.
-  std::optional<core::EskfTracker> eskf;
-  EskfStepEnds step_ends;
+  // Smoothing (offline): every pose and step is held until the end.
   bool smooth = false;
   RtsSmoother smoother;
-  std::vector<core::Pose> smooth_poses;           ///< every pose, when smoothing
-  std::vector<int64_t> record_of;                 ///< per pose: its smoother record, or -1
-  std::vector<std::pair<core::StepEvent, uint64_t>> smooth_steps;  ///< step, index it ended at
+  std::vector<core::Pose> smooth_poses;  ///< every pose
+  std::vector<int64_t> record_of;        ///< per pose: its smoother record, or -1
+  std::vector<core::StepEvent> smooth_steps;
 
   void emit_pose(uint64_t index, const core::Pose& p) {
     summary.pose(p);
@@ -144,55 +102,43 @@ struct StreamTracker::Impl {
     sink->step(s);
   }
 
-  void push_paper(const core::ImuSample& s, uint64_t index) {
-    const core::TrackerOutput out = paper->push(s);
-    if (options.record_diagnostics) {
-      const core::PaperTrackerDiagnostics& d = paper->diagnostics();
-      sink->diagnostics(index, {float(d.gyro_heading_rad), float(d.compass_heading_rad),
-                                float(d.fused_heading_rad), float(d.gait.accel_sq_filtered),
-                                float(d.gait.gyro_sq_filtered),
-                                paper_uses_mag && s.has_mag && d.initialised});
+  void diagnostics(const core::ImuSample& s, uint64_t index) {
+    SampleDiagnostics d;
+    if (!tracker->heading_diagnostics(&d.gyro_heading_rad, &d.compass_heading_rad, &d.fused_heading_rad,
+                                      &d.accel_sq_filtered, &d.gyro_sq_filtered))
+      return;
+    d.has_compass = tracker->uses_magnetometer() && s.has_mag && tracker->common_diagnostics().initialised;
+    sink->diagnostics(index, d);
+  }
+
+  void take(const core::TrackerOutput& out) {
+    if (smooth) {
+      smooth_poses.push_back(out.pose);
+      if (out.advanced && tracker->filter() != nullptr) {
+        record_of.push_back(int64_t(smoother.size()));
+        smoother.push(*tracker->filter());
+      } else {
+        record_of.push_back(-1);
+      }
+      if (out.step_ended) smooth_steps.push_back(out.step);
+      return;
     }
     pending.push_back({out.pose, out.dt_s, out.pose_final});
     if (out.swing_ended) {
-      // Make the swing's provisional poses final (the core emits the correction once).
-      core::StepCorrector corrector;
-      corrector.begin(out.correction);
-      const uint64_t first = out.step.first_sample;
-      const uint64_t end = first + out.step.samples;
-      const core::Vec3 start = out.step.p_start_w;
-      for (uint64_t i = first; i < end && i < pending_first + pending.size(); ++i) {
-        if (i < pending_first) continue;  // already out (cannot happen: swing poses wait)
+      apply_swing_correction(out.swing, [this](uint64_t i, core::Pose** pose, core::real* dt_s) {
+        if (i < pending_first || i >= pending_first + pending.size()) return false;
         Pending& e = pending[size_t(i - pending_first)];
-        core::Vec3 rel = e.pose.p_w - start;
-        corrector.apply(e.dt_s, rel, e.pose.v_w);
-        e.pose.p_w = start + rel;
         e.final = true;
-      }
-      if (out.step_ended) emit_step(out.step);
+        *pose = &e.pose;
+        *dt_s = e.dt_s;
+        return true;
+      });
     }
+    if (out.step_ended) emit_step(out.step);
     while (!pending.empty() && pending.front().final) {
       emit_pose(pending_first++, pending.front().pose);
       pending.pop_front();
     }
-  }
-
-  void push_eskf(const core::ImuSample& s, uint64_t index) {
-    const core::EskfTrackerOutput out = eskf->push(s);
-    if (smooth) {
-      smooth_poses.push_back(out.pose);
-      if (out.filter_running) {
-        record_of.push_back(int64_t(smoother.size()));
-        smoother.push(eskf->filter());
-      } else {
-        record_of.push_back(-1);
-      }
-      if (out.step_ended) smooth_steps.emplace_back(out.step, index);
-      return;
-    }
-    if (out.step_ended) step_ends.step(out.step, index, [this](const core::StepEvent& e) { emit_step(e); });
-    step_ends.pose(index, out.pose);
-    emit_pose(index, out.pose);
   }
 
   void finish_smoothing() {
@@ -206,22 +152,19 @@ struct StreamTracker::Impl {
       p.v_w = record_of[i] >= 0 ? last->v_w : p.v_w;
       p.q_b_to_w = last->q_b_to_w;
     }
-    // The first step starts at its smoothed first sample; the others where the previous ended.
-    if (!smooth_steps.empty() && smooth_steps.front().first.first_sample < smooth_poses.size())
-      smooth_steps.front().first.p_start_w = smooth_poses[size_t(smooth_steps.front().first.first_sample)].p_w;
-    size_t next_step = 0;
-    auto emit = [this](const core::StepEvent& e) { emit_step(e); };
-    for (size_t i = 0; i < smooth_poses.size(); ++i) {
-      while (next_step < smooth_steps.size() && smooth_steps[next_step].second == i) {
-        step_ends.step(smooth_steps[next_step].first, i, emit);
-        ++next_step;
-      }
-      step_ends.pose(i, smooth_poses[i]);
-      emit_pose(i, smooth_poses[i]);
+    // The steps by the causal rule, on the smoothed poses.
+    for (core::StepEvent& e : smooth_steps) {
+      if (e.first_sample > 0 && e.first_sample <= smooth_poses.size())
+        e.p_start_w = smooth_poses[size_t(e.first_sample - 1)].p_w;
+      if (e.p_end_sample < smooth_poses.size()) e.p_end_w = smooth_poses[size_t(e.p_end_sample)].p_w;
     }
-    for (; next_step < smooth_steps.size(); ++next_step)
-      step_ends.step(smooth_steps[next_step].first, smooth_poses.size(), emit);
-    step_ends.finish(emit);
+    size_t next_step = 0;
+    for (size_t i = 0; i < smooth_poses.size(); ++i) {
+      emit_pose(i, smooth_poses[i]);
+      while (next_step < smooth_steps.size() && smooth_steps[next_step].p_end_sample <= i)
+        emit_step(smooth_steps[next_step++]);
+    }
+    while (next_step < smooth_steps.size()) emit_step(smooth_steps[next_step++]);
   }
 };
 
@@ -229,24 +172,13 @@ StreamTracker::StreamTracker(const TrackOptions& options, TrackSink* sink) : imp
   Impl& m = *impl_;
   m.options = options;
   m.sink = sink;
-  core::ZeroVelocityStatistic statistic{};
-  if (options.method == "paper" || options.method == "paper-adaptive") {
-    core::PaperTrackerSettings settings = options.paper;
-    if (options.method == "paper-adaptive") settings.adaptive_stance = true;
-    settings.use_magnetometer = options.use_magnetometer && settings.use_magnetometer;
-    if (options.mag_calibration) settings.mag_calibration = *options.mag_calibration;
-    m.paper_uses_mag = settings.use_magnetometer;
-    m.paper.emplace(settings);
-  } else if (eskf_detector(options.method, &statistic)) {
-    core::EskfTrackerSettings settings = options.eskf;
-    eskf_detector(options.method, &settings.detector.statistic);
-    m.eskf.emplace(settings);
-    m.smooth = options.smooth || options.method == "eskf-smooth";
-  } else {
-    m.error = "unknown method `" + options.method +
-              "` (expected one of paper, paper-adaptive, eskf, eskf-smooth, eskf-shoe, eskf-are, "
-              "eskf-mag, eskf-mv, eskf-paperzv)";
+  const MethodInfo* method = find_method(options.method);
+  if (method == nullptr) {
+    m.error = "unknown method `" + options.method + "` (expected " + method_list_text() + ")";
+    return;
   }
+  m.tracker = method->make(options);
+  m.smooth = method->offline || (options.smooth && m.tracker->filter() != nullptr);
 }
 
 StreamTracker::~StreamTracker() = default;
@@ -255,43 +187,31 @@ const std::string& StreamTracker::error() const { return impl_->error; }
 
 void StreamTracker::push(const core::ImuSample& sample) {
   Impl& m = *impl_;
-  if (m.finished) return;
+  if (m.finished || !m.tracker) return;
   const uint64_t index = m.pushed++;
-  if (m.paper) m.push_paper(sample, index);
-  if (m.eskf) m.push_eskf(sample, index);
+  const core::TrackerOutput out = m.tracker->push(sample);
+  if (m.options.record_diagnostics) m.diagnostics(sample, index);
+  m.take(out);
 }
 
 void StreamTracker::finish() {
   Impl& m = *impl_;
-  if (m.finished) return;
+  if (m.finished || !m.tracker) return;
   m.finished = true;
-  auto emit = [&m](const core::StepEvent& e) { m.emit_step(e); };
-  if (m.paper) {
+  const core::TrackerOutput last = m.tracker->finish();
+  if (m.smooth) {
+    if (last.step_ended) m.smooth_steps.push_back(last.step);
+    m.finish_smoothing();
+  } else {
+    if (last.step_ended) m.emit_step(last.step);
     // A swing that never ended keeps its provisional poses.
     while (!m.pending.empty()) {
       m.emit_pose(m.pending_first++, m.pending.front().pose);
       m.pending.pop_front();
     }
   }
-  if (m.eskf) {
-    if (m.smooth)
-      m.finish_smoothing();
-    else
-      m.step_ends.finish(emit);
-  }
   m.final_summary = m.summary.finish();
-  if (m.paper) {
-    m.final_summary.faults = m.paper->faults();
-    m.final_summary.c1_segments = m.paper->gait_detector().c1_segments();
-    m.final_summary.c2_segments = m.paper->gait_detector().c2_segments();
-  }
-  if (m.eskf) {
-    const core::EskfTrackerFaults& f = m.eskf->faults();
-    m.final_summary.faults.nonfinite_samples = f.nonfinite_samples;
-    m.final_summary.faults.repeated_timestamps = f.repeated_timestamps;
-    m.final_summary.faults.backward_timestamps = f.backward_timestamps;
-    m.final_summary.faults.gaps = f.gaps;
-  }
+  add_tracker_figures(*m.tracker, m.options.method, m.smooth, &m.final_summary);
 }
 
 const Summary& StreamTracker::summary() const { return impl_->final_summary; }

@@ -1,7 +1,5 @@
 #include "footnav/pipeline/track.hpp"
 
-#include <algorithm>
-
 #include "footnav/pipeline/stream_track.hpp"
 
 namespace footnav::pipeline {
@@ -26,18 +24,6 @@ class CollectSink : public TrackSink {
 };
 
 }  // namespace
-
-const std::vector<std::string>& method_names() {
-  static const std::vector<std::string> kNames = {"paper",    "paper-adaptive", "eskf", "eskf-smooth",
-                                                  "eskf-shoe", "eskf-are", "eskf-mag",
-                                                  "eskf-mv",  "eskf-paperzv"};
-  return kNames;
-}
-
-bool is_method(const std::string& name) {
-  const auto& n = method_names();
-  return std::find(n.begin(), n.end(), name) != n.end();
-}
 
 TrackResult track(size_t count, const SampleAt& sample_at, const TrackOptions& options) {
   TrackResult result;

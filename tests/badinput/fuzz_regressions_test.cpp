@@ -88,7 +88,7 @@ TEST(FuzzRegressions, SpikesDuringStartUpDoNotLeaveAHugeBias) {
   }
   footnav::core::TrackerOutput o;
   for (int i = 0; i < 300; ++i) o = tr.push(at_rest(t += 0.01));
-  ASSERT_TRUE(tr.diagnostics().initialised);
+  ASSERT_TRUE(tr.diagnostics().common.initialised);
   EXPECT_TRUE(o.pose.stance) << "a foot at rest is in stance";
   EXPECT_EQ(o.pose.v_w.norm(), 0);
 }
@@ -138,7 +138,7 @@ TEST(FuzzRegressions, EveryFaultModeKeepsThePoseFinite) {
 
 TEST(FuzzRegressions, SaturationIsCountedAndUsed) {
   footnav::core::PaperTrackerSettings st;
-  st.accel_full_scale_mps2 = 16 * g0;
+  st.gate.accel_full_scale_mps2 = 16 * g0;
   PaperTracker tr(st);
   ImuSample s = at_rest(0.01);
   s.accel_b.x = 16 * g0;

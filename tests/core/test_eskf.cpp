@@ -104,7 +104,7 @@ TEST(Eskf, CovarianceStaysSymmetricAndPositiveDefiniteOverAnHourOfWalking) {
   int checks = 0, pd = 0;
   for (int i = 0; i < n; ++i) {
     (void)tracker.push(gait_sample(i, dt));
-    if (i % 997 == 0 && tracker.diagnostics().initialised) {
+    if (i % 997 == 0 && tracker.diagnostics().common.initialised) {
       const EskfMatrix& P = tracker.filter().covariance();
       worst_asym = std::max(worst_asym, max_asymmetry(P));
       ++checks;
@@ -216,11 +216,11 @@ TEST(EskfTracker, SwingInPlaceHoldsTheFootAndIsNoStep) {
            {real(k < T / 2 ? rate : -rate), 0, 0});
     for (int k = 0; k < 200; ++k) push({0, 0, kStandardGravity_mps2}, {});
     if (rate < 2) {
-      EXPECT_EQ(tracker.diagnostics().in_place_swings, 1u);
+      EXPECT_EQ(tracker.diagnostics().common.in_place_swings, 1u);
       EXPECT_EQ(tracker.steps(), 0u);
       EXPECT_LT(Vec3(last.p_w.x, last.p_w.y, 0).norm(), 0.01);
     } else {
-      EXPECT_EQ(tracker.diagnostics().in_place_swings, 0u);
+      EXPECT_EQ(tracker.diagnostics().common.in_place_swings, 0u);
       EXPECT_EQ(tracker.steps(), 1u);
       EXPECT_GT(last.p_w.x, 0.05);
     }

@@ -60,7 +60,7 @@ TEST(PaperTracker, InitialisesAttitudeFromTheFirstStance) {
   Noise n;
   const Quat q = Quat::from_euler({2.5, 0.4, -1.9});  // upside-down-ish mounting
   for (int i = 0; i < 200; ++i) tr.push(still_sample(i * 0.01, n, q));
-  ASSERT_TRUE(tr.diagnostics().initialised);
+  ASSERT_TRUE(tr.diagnostics().common.initialised);
   const Euler e = tr.push(still_sample(2.0, n, q)).pose.q_b_to_w.to_euler();
   EXPECT_NEAR(wrap_angle(e.roll - 2.5), 0, 0.01);
   EXPECT_NEAR(e.pitch, 0.4, 0.01);
@@ -177,7 +177,7 @@ void expect_swing_but_no_step(const SwingResult& r, const PaperTracker& tr) {
   EXPECT_TRUE(r.swing_ended);
   EXPECT_FALSE(r.step_ended);
   EXPECT_EQ(tr.steps(), 0u);
-  EXPECT_EQ(tr.diagnostics().short_swings, 1u);
+  EXPECT_EQ(tr.diagnostics().common.short_swings + tr.diagnostics().common.in_place_swings, 1u);
 }
 }  // namespace
 

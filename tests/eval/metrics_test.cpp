@@ -36,12 +36,11 @@ std::vector<Vec3> rotate_shift_noise(const std::vector<Vec3>& p, double yaw, Vec
 }
 
 TEST(ClosedLoop, ReturnErrorAndPercent) {
-  const std::vector<Vec3> stances{{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {3, 4, 1}};
-  const ClosedLoopMetrics m = closed_loop_metrics(stances, 50.0);
+  const ClosedLoopMetrics m = closed_loop_metrics(Vec3{0, 0, 0}, Vec3{3, 4, 1}, 50.0);
   EXPECT_DOUBLE_EQ(m.return_error_2d_m, 5.0);
   EXPECT_DOUBLE_EQ(m.return_error_3d_m, std::sqrt(26.0));
   EXPECT_DOUBLE_EQ(m.return_error_pct, 10.0);
-  EXPECT_TRUE(std::isnan(closed_loop_metrics(stances, 0.0).return_error_pct));
+  EXPECT_TRUE(std::isnan(closed_loop_metrics(Vec3{}, Vec3{3, 4, 1}, 0.0).return_error_pct));
   const MetricList list = to_metric_list(m);
   ASSERT_EQ(list.size(), 4u);
   EXPECT_EQ(list[0].first, "return_error_2d_m");

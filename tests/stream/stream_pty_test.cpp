@@ -55,7 +55,8 @@ TEST(StreamPty, StepsArriveWithinOneStepAndGarbageIsSurvived) {
   ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0) << "openpty failed";
 
   Child child;
-  ASSERT_TRUE(child.start({"stream", "--device", name, "--baud", "115200", "--timeout", "0.5"}));
+  // The paper method, as the offline reference (walk_lines.hpp).
+  ASSERT_TRUE(child.start({"stream", "--device", name, "--baud", "115200", "--timeout", "0.5", "--method", "paper"}));
   ASSERT_GE(child.wait_for("\"start\"", 10), 0) << "footnav stream did not start";
 
   // Garbage goes in during a stance in the middle of the walk, before line g.

@@ -5,14 +5,18 @@
 // (ZARU) -> at the first stance after a level step, a height pseudo-measurement (the paper's
 // Eq. (13) height classes: a step whose height change is below level_step_max_m is level).
 //
-// Causal: push(sample) returns the filtered pose of that sample at once. Memory is fixed at
-// construction; push() never allocates. docs/eskf.md gives the equations and settings.
+// Causal: push(sample) returns the filtered pose of that sample at once (tracker_output.hpp).
+// A step is final at the last sample of the stance that ends it, where the zero-velocity
+// updates have settled: it is emitted at the next swing's first sample, or by finish().
+// Memory is fixed at construction; push() never allocates. docs/eskf.md gives the equations.
 #pragma once
 
 #include <cstdint>
 
 #include "footnav/core/eskf.hpp"
 #include "footnav/core/sample.hpp"
+#include "footnav/core/sample_gate.hpp"
+#include "footnav/core/tracker_output.hpp"
 #include "footnav/core/zero_velocity_detector.hpp"
 
 namespace footnav::core {
@@ -55,33 +59,15 @@ struct EskfTrackerSettings {
   /// filter's bias states estimate the observable axes; the vertical one stays at zero.
   bool init_gyro_bias_from_stillness = false;
   real init_min_duration_s = real(0.1);      ///< s: initialise with less if the walk starts sooner
-  real max_dt_s = real(0.1);                 ///< s: a longer interval is a gap (counted, then bridged)
-};
-
-struct EskfTrackerFaults {
-  uint32_t nonfinite_samples = 0;    ///< NaN/Inf in accel or gyro: skipped, pose held
-  uint32_t repeated_timestamps = 0;  ///< dt == 0: not integrated
-  uint32_t backward_timestamps = 0;  ///< dt < 0: skipped
-  uint32_t gaps = 0;                 ///< dt > max_dt_s: integrated with max_dt_s
-  uint32_t rejected_updates = 0;     ///< singular innovation: update skipped
-};
-
-struct EskfTrackerOutput {
-  Pose pose;                 ///< filtered pose of this sample
-  bool step_ended = false;   ///< a step ended at this sample (first stance sample)
-  StepEvent step;            ///< valid when step_ended (p_end_w is the position at this sample)
-  real dt_s = 0;             ///< s: interval integrated (0 when the sample was not integrated)
-  bool filter_running = false;  ///< initialised and advanced at this sample
+  SampleGateSettings gate;                   ///< time and reading checks
 };
 
 struct EskfTrackerDiagnostics {
-  bool initialised = false;
+  CommonDiagnostics common;
   uint32_t zupts = 0;         ///< zero-velocity updates applied
   uint32_t stance_without_zupt = 0;  ///< stance samples above zupt_threshold_ratio * threshold
   uint32_t level_aids = 0;    ///< height pseudo-measurements applied
   uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
-  uint32_t short_swings = 0;  ///< swings shorter than min_swing_s (not steps)
-  uint32_t in_place_swings = 0;  ///< swings the detector called in place (foot held, not steps)
   ZeroVelocityDiagnostics detector;
 };
 
@@ -90,12 +76,14 @@ class EskfTracker {
   explicit EskfTracker(const EskfTrackerSettings& settings = {});
 
   void reset();
-  EskfTrackerOutput push(const ImuSample& sample);
+  TrackerOutput push(const ImuSample& sample);
+  /// The end of the input: emits the last step, still waiting for its stance to end.
+  TrackerOutput finish();
 
   const EskfTrackerSettings& settings() const { return settings_; }
   const Eskf& filter() const { return filter_; }
   const EskfTrackerDiagnostics& diagnostics() const { return diag_; }
-  const EskfTrackerFaults& faults() const { return faults_; }
+  const TrackerFaults& faults() const { return faults_; }
   uint32_t steps() const { return steps_; }
   uint64_t samples() const { return samples_; }
 
@@ -107,25 +95,28 @@ class EskfTracker {
   Eskf filter_;
   ZeroVelocityDetector detector_;
   EskfTrackerDiagnostics diag_;
-  EskfTrackerFaults faults_;
+  TrackerFaults faults_;
+  SampleGate gate_;
 
   Vec3 init_accel_sum_, init_gyro_sum_;
   uint32_t init_count_ = 0;
   real init_still_s_ = 0;
 
-  bool have_time_ = false;
-  double last_t_s_ = 0;
   uint64_t samples_ = 0;
   bool in_swing_ = false;
   uint32_t steps_ = 0;
   bool level_ref_valid_ = false;
   real level_ref_z_m_ = 0;   ///< m: height of the stance the current level reference belongs to
   bool level_active_ = false;  ///< the current stance follows a level step
-  Vec3 step_start_w_;
+  Vec3 step_start_w_;        ///< m: position at the last stance sample before the swing
+  Vec3 swing_start_w_;       ///< m: position at the swing's first sample (the in-place hold)
   double step_start_t_s_ = 0;
   uint64_t step_first_sample_ = 0;
   real vz_max_ = 0, vz_min_ = 0;
+  bool step_pending_ = false;  ///< a step waits for the end of its stance
+  StepEvent pending_step_;
   Pose last_pose_;
+  uint64_t last_index_ = 0;    ///< index of last_pose_
 };
 
 }  // namespace footnav::core

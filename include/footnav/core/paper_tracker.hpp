@@ -18,6 +18,8 @@
 #include "footnav/core/height_compensator.hpp"
 #include "footnav/core/mag_calibration.hpp"
 #include "footnav/core/sample.hpp"
+#include "footnav/core/sample_gate.hpp"
+#include "footnav/core/tracker_output.hpp"
 #include "footnav/core/zero_velocity_detector.hpp"
 #include "footnav/core/zupt_smoother.hpp"
 
@@ -74,15 +76,7 @@ struct PaperTrackerSettings {
   /// like motion (gaitmap's walk: 306 m). The AHRS's integral term estimates the bias in stance.
   bool init_gyro_bias_from_stillness = false;
   real init_min_duration_s = real(0.2);  ///< s: initialise with less if the walk starts sooner
-  real max_dt_s = real(0.1);           ///< s: a longer interval is a gap (counted, then bridged)
-  // Input checks (docs/errors.md). A reading beyond the limit is not a measurement: skipped.
-  real accel_limit_mps2 = real(1000);  ///< m/s^2 (~100 g), beyond any foot-mounted MEMS range
-  real gyro_limit_rad_s = real(70);    ///< rad/s (~4000 deg/s), twice the common +-2000 deg/s range
-  real mag_limit_uT = real(5000);      ///< uT, ~100 x the Earth's field (AK8963 range 4912 uT)
-  /// Full-scale ranges for flagging saturation (kept and used: a clipped sample still moves
-  /// the foot the right way and the step's zero-velocity correction absorbs the rest); 0 = unknown.
-  real accel_full_scale_mps2 = 0;
-  real gyro_full_scale_rad_s = 0;
+  SampleGateSettings gate;             ///< time and reading checks
   /// s: the norm of the acceleration says "at rest" this long while the gait detector says
   /// "moving": the attitude is lost (after garbage), re-level it from gravity and end the swing.
   real relevel_after_s = real(1.0);
@@ -92,40 +86,13 @@ struct PaperTrackerSettings {
   real mag_dip_tolerance_rad = real(3.0 * 3.14159265358979323846 / 180);  ///< rad
 };
 
-/// Samples the tracker could not use as they came, by cause.
-struct TrackerFaults {
-  uint32_t nonfinite_samples = 0;     ///< NaN/Inf in accel, gyro or time: skipped, pose held
-  uint32_t nonfinite_mag = 0;         ///< NaN/Inf in the magnetometer: that sample uses the gyro only
-  uint32_t repeated_timestamps = 0;   ///< dt == 0: attitude and velocity not advanced
-  uint32_t backward_timestamps = 0;   ///< dt < 0: not integrated; the clock restarts from it
-  uint32_t gaps = 0;                  ///< dt > max_dt_s: integrated with the last good dt
-  uint32_t out_of_range_samples = 0;  ///< accel or gyro beyond its limit: skipped, pose held
-  uint32_t out_of_range_mag = 0;      ///< magnetometer beyond mag_limit_uT: gyro only
-  uint32_t saturated_samples = 0;     ///< at the full-scale range: used as they are
-  uint32_t attitude_resets = 0;       ///< re-levelled from gravity after the attitude was lost
-};
-
-struct TrackerOutput {
-  Pose pose;                 ///< the pose of this sample
-  bool pose_final = true;    ///< false during a swing (wait for the step's correction)
-  /// A swing ended at this sample: replay `correction` on its provisional poses (samples
-  /// step.first_sample .. + step.samples). It is a step (step_ended) unless the adaptive
-  /// detector found it shorter than min_swing_s: then it moves the foot but counts no step.
-  bool swing_ended = false;
-  bool step_ended = false;   ///< a step was finalised at this sample
-  StepEvent step;            ///< valid when swing_ended
-  StepCorrection correction; ///< replay on the step's provisional poses (StepCorrector)
-  real dt_s = 0;             ///< s: the interval this sample was integrated over
-};
-
 struct PaperTrackerDiagnostics {
-  bool initialised = false;
+  CommonDiagnostics common;
   real gyro_heading_rad = 0;     ///< y of Eq. (7)
   real compass_heading_rad = 0;  ///< c of Eq. (7), when a magnetometer is used
   real fused_heading_rad = 0;    ///< h of Eq. (7)
   uint32_t timed_fusions = 0;
   uint32_t compass_disturbed = 0;  ///< compass samples refused by the disturbance gate
-  uint32_t short_swings = 0;       ///< swings too brief, too short or in place (adaptive stance): not steps
   GaitDiagnostics gait;
   HeadingFusionDiagnostics heading;
 };
@@ -136,6 +103,8 @@ class PaperTracker {
 
   void reset();
   TrackerOutput push(const ImuSample& sample);
+  /// The end of the input: a swing that never ended keeps its provisional poses.
+  TrackerOutput finish() const;
 
   const PaperTrackerSettings& settings() const { return settings_; }
   const PaperTrackerDiagnostics& diagnostics() const { return diag_; }
@@ -150,7 +119,8 @@ class PaperTracker {
   bool compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w);
   /// Eq. (12-13) at the end of a swing. too_brief: the swing was shorter than a step's; in_place:
   /// the detector saw no stepping rotation, so the correction also takes the displacement out.
-  StepEvent finish_step(double t_s, bool too_brief, bool in_place, StepCorrection* correction);
+  /// Fills out->swing, and out->step when the swing is a step.
+  void finish_step(double t_s, uint64_t index, bool too_brief, bool in_place, TrackerOutput* out);
   /// Feeds the swing's lead (swing_lead) to the step integration just begun.
   void begin_swing_with_lead();
   bool in_stance() const { return settings_.adaptive_stance ? zv_.stance() : gait_.stance(); }
@@ -164,6 +134,7 @@ class PaperTracker {
   HeightCompensator height_;
   PaperTrackerDiagnostics diag_;
   TrackerFaults faults_;
+  SampleGate gate_;
 
   // Start-up averaging before the first step.
   GaitDetector init_detector_;
@@ -177,11 +148,6 @@ class PaperTracker {
   real mag_dip_tolerance_cos_ = 1;  ///< cos(settings_.mag_dip_tolerance_rad)
   bool mag_ref_valid_ = false;
 
-  bool have_time_ = false;
-  double last_t_s_ = 0;     ///< s: input clock of the last sample
-  double time_offset_s_ = 0;  ///< s: added to the input clock so output time never goes back
-  real last_dt_s_ = 0;      ///< s: the last regular interval, used to bridge a gap
-  Vec3 last_accel_b_, last_gyro_b_;  ///< the last usable readings, held over bad samples
   real norm_still_s_ = 0;   ///< s: at rest by the acceleration norm (attitude-free)
   uint64_t samples_ = 0;
   bool in_swing_ = false;

@@ -34,8 +34,9 @@ struct StepEvent {
   double t_end_s = 0;       ///< s, first stance sample after the swing
   uint64_t first_sample = 0;  ///< index of the first moving sample in the stream
   uint32_t samples = 0;     ///< T, samples of the swing (paper Eq. 12)
-  Vec3 p_start_w;           ///< m, foot position at the start of the swing
-  Vec3 p_end_w;             ///< m, corrected foot position at the end of the swing
+  Vec3 p_start_w;           ///< m, foot position at the last stance sample before the swing
+  Vec3 p_end_w;             ///< m, settled foot position in the stance that ends the step
+  uint64_t p_end_sample = 0;  ///< index of the sample p_end_w is the position of
   Vec3 velocity_error_w;    ///< m/s, E_v: velocity at the end of the swing before correction
   real vz_max_mps = 0;      ///< m/s, V_zmax of Eq. (13)
   real vz_min_mps = 0;      ///< m/s, the most negative vertical velocity of the swing

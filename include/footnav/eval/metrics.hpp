@@ -19,12 +19,13 @@ using MetricList = std::vector<std::pair<std::string, double>>;
 
 /// `closed_loop`: the foot ends where it started.
 struct ClosedLoopMetrics {
-  double return_error_2d_m = 0;  ///< |last stance - first stance| in x-y
+  double return_error_2d_m = 0;  ///< |final position - start| in x-y (the last pose: every method alike)
   double return_error_3d_m = 0;  ///< the same in 3D
   double path_length_m = 0;      ///< estimate's horizontal path length summed over strides
   double return_error_pct = 0;   ///< 100 * return_error_2d_m / path_length_m (NaN if no path)
 };
-ClosedLoopMetrics closed_loop_metrics(const std::vector<core::Vec3>& stances, double path_length_m);
+/// start_w: the first pose; end_w: the last pose, so drift after the last step counts too.
+ClosedLoopMetrics closed_loop_metrics(const core::Vec3& start_w, const core::Vec3& end_w, double path_length_m);
 MetricList to_metric_list(const ClosedLoopMetrics& m);
 
 /// pyshoe's published Vicon error (ARMSE): both trajectories shifted to start at 0, the estimate

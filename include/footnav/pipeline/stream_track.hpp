@@ -10,10 +10,17 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "footnav/pipeline/track.hpp"
 
 namespace footnav::pipeline {
+
+/// The summary of a whole run: figures from its final poses and steps, counters from the tracker.
+Summary summarize(const std::vector<core::Pose>& poses, const std::vector<core::StepEvent>& steps,
+                  const MethodTracker& tracker, const std::string& method, bool smooth);
+/// The tracker's own figures (method, faults, swings, segments) into a summary.
+void add_tracker_figures(const MethodTracker& tracker, const std::string& method, bool smooth, Summary* s);
 
 /// Receives a StreamTracker's results, in order.
 class TrackSink {

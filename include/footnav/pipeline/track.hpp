@@ -14,19 +14,13 @@
 #include "footnav/core/mag_calibration.hpp"
 #include "footnav/core/paper_tracker.hpp"
 #include "footnav/core/sample.hpp"
+#include "footnav/pipeline/methods.hpp"
 
 namespace footnav::pipeline {
 
-/// The method names track() accepts: "paper" (Zheng & Peng 2016), "paper-adaptive" (the
-/// paper's chain with the adaptive-threshold stance detector instead of Eq. 9-11), "eskf" (zero-velocity-aided
-/// error-state Kalman filter), "eskf-smooth" (the same, Rauch-Tung-Striebel smoothed, offline),
-/// and "eskf-<detector>" (shoe, are, mag, mv, paperzv: the ESKF with that zero-velocity
-/// statistic instead of the default SHOE).
-const std::vector<std::string>& method_names();
-bool is_method(const std::string& name);
-
+/// How to track: a method of methods.hpp by name, and the settings of every kind.
 struct TrackOptions {
-  std::string method = "paper";           ///< one of method_names()
+  std::string method = default_method();   ///< one of method_names()
   bool smooth = false;                     ///< RTS-smooth an ESKF method (offline)
   core::PaperTrackerSettings paper;        ///< settings of the paper's method
   core::EskfTrackerSettings eskf;          ///< settings of the ESKF methods
@@ -37,7 +31,7 @@ struct TrackOptions {
   std::function<void(uint64_t, uint64_t)> progress;
 };
 
-/// What the tracker saw at one sample (PaperTracker::diagnostics() after its push); float
+/// What the tracker saw at one sample (the paper's methods' diagnostics after its push); float
 /// since these only feed plots and an hour at 1 kHz should stay small.
 struct SampleDiagnostics {
   float gyro_heading_rad = 0;     ///< y of Eq. (7)
@@ -49,14 +43,18 @@ struct SampleDiagnostics {
 };
 
 struct Summary {
+  std::string method;                      ///< the method that tracked
+  bool smooth = false;                     ///< RTS-smoothed
   uint64_t samples = 0;
   double duration_s = 0;
   uint32_t steps = 0;
   double distance_2d_m = 0;                ///< horizontal path length summed over steps
   std::array<double, 3> final_position_m{};  ///< last pose, ENU
-  double return_error_2d_m = 0;            ///< first vs last stance position
+  double return_error_2d_m = 0;            ///< |last pose - first pose|: where the foot ended
   double return_error_3d_m = 0;
-  core::TrackerFaults faults;              ///< samples skipped or bridged, by cause
+  core::TrackerFaults faults;              ///< samples skipped or bridged, by cause (every method)
+  uint32_t short_swings = 0;               ///< swings that moved the foot but were no steps
+  uint32_t in_place_swings = 0;            ///< swings in place: the foot held, no step
   uint32_t c1_segments = 0;                ///< motion segments by Eq. (9) alone (paper Table 1)
   uint32_t c2_segments = 0;                ///< motion segments by Eq. (10) alone
 };

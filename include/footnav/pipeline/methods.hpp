@@ -1,0 +1,65 @@
+// The one list of tracking methods. Every subcommand and the Python module read it from here;
+// adding a method is one entry in methods.cpp (and its own module in the core).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "footnav/core/eskf.hpp"
+#include "footnav/core/eskf_tracker.hpp"
+#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/tracker_output.hpp"
+
+namespace footnav::pipeline {
+
+struct TrackOptions;
+struct Summary;
+
+/// The settings type a method is configured with (its `--set` keys, Python's settings).
+enum class SettingsKind { kPaper, kEskf };
+
+/// One core tracker behind the host's face: what every consumer of a method needs.
+class MethodTracker {
+ public:
+  virtual ~MethodTracker() = default;
+  virtual core::TrackerOutput push(const core::ImuSample& sample) = 0;
+  virtual core::TrackerOutput finish() = 0;
+  virtual const core::TrackerFaults& faults() const = 0;
+  virtual const core::CommonDiagnostics& common_diagnostics() const = 0;
+  virtual uint32_t steps() const = 0;
+  /// The filter whose states the smoother records (ESKF methods), or null.
+  virtual const core::Eskf* filter() const { return nullptr; }
+  /// Method-specific summary figures (the paper's C1 / C2 segment counts).
+  virtual void add_to_summary(Summary*) const {}
+  /// Heading and gait diagnostics of the last push, for plots: false when the method has none.
+  virtual bool heading_diagnostics(float* gyro_rad, float* compass_rad, float* fused_rad, float* accel_sq,
+                                   float* gyro_sq) const {
+    (void)gyro_rad, (void)compass_rad, (void)fused_rad, (void)accel_sq, (void)gyro_sq;
+    return false;
+  }
+  /// The magnetometer is used (its compass heading is meaningful).
+  virtual bool uses_magnetometer() const { return false; }
+};
+
+struct MethodInfo {
+  std::string_view name;
+  std::string_view description;  ///< one line
+  SettingsKind settings;
+  bool offline;                  ///< needs the whole recording (smoothing): not for streams
+  std::unique_ptr<MethodTracker> (*make)(const TrackOptions& options);
+};
+
+/// Every method, the default (the most accurate causal method) first.
+const std::vector<MethodInfo>& methods();
+/// The names of methods(), in order; causal_only drops the offline ones.
+std::vector<std::string> method_names(bool causal_only = false);
+const MethodInfo* find_method(std::string_view name);
+bool is_method(const std::string& name);
+/// The default of every subcommand and of Python.
+const std::string& default_method();
+/// "one of a, b, c" for error messages.
+std::string method_list_text(bool causal_only = false);
+
+}  // namespace footnav::pipeline

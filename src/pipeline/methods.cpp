@@ -1,0 +1,127 @@
+#include "footnav/pipeline/methods.hpp"
+
+#include "footnav/pipeline/track.hpp"
+
+namespace footnav::pipeline {
+
+namespace {
+
+core::PaperTrackerSettings paper_settings(const TrackOptions& o) {
+  core::PaperTrackerSettings s = o.paper;
+  s.use_magnetometer = o.use_magnetometer && s.use_magnetometer;
+  if (o.mag_calibration) s.mag_calibration = *o.mag_calibration;
+  return s;
+}
+
+class PaperMethod final : public MethodTracker {
+ public:
+  explicit PaperMethod(const core::PaperTrackerSettings& s) : t_(s) {}
+  core::TrackerOutput push(const core::ImuSample& s) override { return t_.push(s); }
+  core::TrackerOutput finish() override { return t_.finish(); }
+  const core::TrackerFaults& faults() const override { return t_.faults(); }
+  const core::CommonDiagnostics& common_diagnostics() const override { return t_.diagnostics().common; }
+  uint32_t steps() const override { return t_.steps(); }
+  void add_to_summary(Summary* s) const override {
+    s->c1_segments = t_.gait_detector().c1_segments();
+    s->c2_segments = t_.gait_detector().c2_segments();
+  }
+  bool heading_diagnostics(float* gyro, float* compass, float* fused, float* accel_sq, float* gyro_sq) const override {
+    const core::PaperTrackerDiagnostics& d = t_.diagnostics();
+    *gyro = float(d.gyro_heading_rad);
+    *compass = float(d.compass_heading_rad);
+    *fused = float(d.fused_heading_rad);
+    *accel_sq = float(d.gait.accel_sq_filtered);
+    *gyro_sq = float(d.gait.gyro_sq_filtered);
+    return true;
+  }
+  bool uses_magnetometer() const override { return t_.settings().use_magnetometer; }
+
+ private:
+  core::PaperTracker t_;
+};
+
+class EskfMethod final : public MethodTracker {
+ public:
+  explicit EskfMethod(const core::EskfTrackerSettings& s) : t_(s) {}
+  core::TrackerOutput push(const core::ImuSample& s) override { return t_.push(s); }
+  core::TrackerOutput finish() override { return t_.finish(); }
+  const core::TrackerFaults& faults() const override { return t_.faults(); }
+  const core::CommonDiagnostics& common_diagnostics() const override { return t_.diagnostics().common; }
+  uint32_t steps() const override { return t_.steps(); }
+  const core::Eskf* filter() const override { return &t_.filter(); }
+
+ private:
+  core::EskfTracker t_;
+};
+
+std::unique_ptr<MethodTracker> make_paper(const TrackOptions& o) {
+  return std::make_unique<PaperMethod>(paper_settings(o));
+}
+std::unique_ptr<MethodTracker> make_paper_adaptive(const TrackOptions& o) {
+  core::PaperTrackerSettings s = paper_settings(o);
+  s.adaptive_stance = true;
+  return std::make_unique<PaperMethod>(s);
+}
+std::unique_ptr<MethodTracker> make_eskf(const TrackOptions& o) { return std::make_unique<EskfMethod>(o.eskf); }
+
+template <core::ZeroVelocityStatistic kStatistic>
+std::unique_ptr<MethodTracker> make_eskf_statistic(const TrackOptions& o) {
+  core::EskfTrackerSettings s = o.eskf;
+  s.detector.statistic = kStatistic;
+  return std::make_unique<EskfMethod>(s);
+}
+
+using S = core::ZeroVelocityStatistic;
+const std::vector<MethodInfo> kMethods = {
+    {"eskf", "zero-velocity-aided error-state Kalman filter, adaptive SHOE stance (causal)", SettingsKind::kEskf,
+     false, make_eskf},
+    {"eskf-smooth", "the ESKF, Rauch-Tung-Striebel smoothed over the whole recording (offline)",
+     SettingsKind::kEskf, true, make_eskf},
+    {"paper-adaptive", "the paper's chain with the adaptive stance detector instead of Eq. (9-11)",
+     SettingsKind::kPaper, false, make_paper_adaptive},
+    {"paper", "Zheng & Peng (2016) as published: AHRS, heading fusion, C1||C2 gait, Eq. (12, 13)",
+     SettingsKind::kPaper, false, make_paper},
+    {"eskf-shoe", "the ESKF with the SHOE stance statistic", SettingsKind::kEskf, false,
+     make_eskf_statistic<S::kShoe>},
+    {"eskf-are", "the ESKF with the angular-rate-energy stance statistic", SettingsKind::kEskf, false,
+     make_eskf_statistic<S::kAre>},
+    {"eskf-mag", "the ESKF with the acceleration-magnitude stance statistic", SettingsKind::kEskf, false,
+     make_eskf_statistic<S::kMag>},
+    {"eskf-mv", "the ESKF with the acceleration-moving-variance stance statistic", SettingsKind::kEskf, false,
+     make_eskf_statistic<S::kMv>},
+    {"eskf-paperzv", "the ESKF with the paper's Eq. (9-11) thresholds as its stance statistic",
+     SettingsKind::kEskf, false, make_eskf_statistic<S::kPaper>},
+};
+
+}  // namespace
+
+const std::vector<MethodInfo>& methods() { return kMethods; }
+
+std::vector<std::string> method_names(bool causal_only) {
+  std::vector<std::string> names;
+  for (const MethodInfo& m : kMethods)
+    if (!causal_only || !m.offline) names.emplace_back(m.name);
+  return names;
+}
+
+const MethodInfo* find_method(std::string_view name) {
+  for (const MethodInfo& m : kMethods)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+bool is_method(const std::string& name) { return find_method(name) != nullptr; }
+
+const std::string& default_method() {
+  static const std::string kDefault(kMethods.front().name);
+  return kDefault;
+}
+
+std::string method_list_text(bool causal_only) {
+  std::string text = "one of ";
+  const std::vector<std::string> names = method_names(causal_only);
+  for (size_t i = 0; i < names.size(); ++i) text += (i ? ", " : "") + names[i];
+  return text;
+}
+
+}  // namespace footnav::pipeline
