@@ -1,5 +1,6 @@
 # tests of footnav::pipeline
 footnav_add_test(footnav_pipeline_tests
   stream_track_test.cpp
+  rts_smoother_test.cpp
 )
-target_link_libraries(footnav_pipeline_tests PRIVATE footnav::pipeline footnav::sim)
+target_link_libraries(footnav_pipeline_tests PRIVATE footnav::pipeline footnav::sim footnav::eval)
