@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "footnav/core/conventions.hpp"
+#include "footnav/pipeline/methods.hpp"
 #include "tracker_bytes.hpp"
 
 namespace fs = std::filesystem;
@@ -148,9 +149,15 @@ void tracker_seeds(const fs::path& root) {
     }
     return std::string(b.begin(), b.end());
   };
-  write_file(root / "tracker", "seed_1", walk(1, false));
-  write_file(root / "tracker", "seed_2", walk(3, true));
-  write_file(root / "tracker", "seed_3", walk(0, false));
+  // The first byte: the method (bits 2..7, an index into the registry) and two switches.
+  const size_t methods = footnav::pipeline::methods().size();
+  for (size_t m = 0; m < methods; ++m) {
+    const uint8_t method = uint8_t(m << 2);
+    const std::string tag = std::to_string(m);
+    write_file(root / "tracker", "seed_" + tag + "_1", walk(method | 1, false));
+    write_file(root / "tracker", "seed_" + tag + "_2", walk(method | 3, true));
+    write_file(root / "tracker", "seed_" + tag + "_3", walk(method, false));
+  }
 }
 
 }  // namespace

@@ -39,6 +39,13 @@ struct WalkRun {
   long instr_per_sample = -1, instr_max = -1;
 };
 
+template <class Output>
+void add_step(const Output& out, WalkRun* r) {
+  if (!out.step_ended) return;
+  const auto& e = out.step;
+  r->steps.push_back({int(e.index), e.t_end_s, e.p_end_w.x, e.p_end_w.y, e.p_end_w.z, e.heading_rad, e.height_class});
+}
+
 template <class Tracker>
 WalkRun run_host(Tracker& tracker) {
   WalkRun r;
@@ -46,12 +53,9 @@ WalkRun run_host(Tracker& tracker) {
   for (uint32_t i = 0; i < kWalkSamples; ++i) {
     const auto out = tracker.push(footnav::fw::decode_record(kWalk[i], kWalkConfig));
     last = out.pose;
-    if (out.step_ended) {
-      const auto& e = out.step;
-      r.steps.push_back({int(e.index), e.t_end_s, e.p_end_w.x, e.p_end_w.y, e.p_end_w.z,
-                         e.heading_rad, e.height_class});
-    }
+    add_step(out, &r);
   }
+  add_step(tracker.finish(), &r);  // as the firmware loop does at the end of its walk
   r.final_t = last.t_s;
   r.final_x = last.p_w.x;
   r.final_y = last.p_w.y;

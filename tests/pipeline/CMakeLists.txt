@@ -2,5 +2,6 @@
 footnav_add_test(footnav_pipeline_tests
   stream_track_test.cpp
   rts_smoother_test.cpp
+  contract_test.cpp
 )
 target_link_libraries(footnav_pipeline_tests PRIVATE footnav::pipeline footnav::sim footnav::eval)
