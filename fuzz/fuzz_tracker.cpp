@@ -104,6 +104,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (!out.pose.stance) violated("not back in stance after 3 s at rest", n);
   // The paper's correction zeroes the velocity in stance; a filter's estimate converges to it.
-  if (!(out.pose.v_w.norm() < 0.05)) violated("moving after 3 s at rest", n);
+  if (!(out.pose.v_w.norm() < 0.05)) {
+    std::fprintf(stderr, "|v| = %g m/s, |ba| = %g\n", double(out.pose.v_w.norm()),
+                 tracker->filter() ? double(tracker->filter()->accel_bias_b().norm()) : 0.0);
+    violated("moving after 3 s at rest", n);
+  }
   return 0;
 }

@@ -5,6 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "FOOTNAV_FUZZ needs clang with libFuzzer (Debian: clang-14 libclang-rt-14-dev); "
                       "configure with the 'fuzz' preset or -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
-add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+# No vptr check: it needs type information, and the core is built without RTTI (as on the device).
+add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
                     -fno-omit-frame-pointer -g)
 add_link_options(-fsanitize=address,undefined)

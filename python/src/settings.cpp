@@ -64,10 +64,10 @@ void visit(core::PaperTrackerSettings& s, V&& v) {
   v("gait_min_stance_s", s.gait.min_stance_s);
   v("gait_min_swing_s", s.gait.min_swing_s);
   v("adaptive_stance", s.adaptive_stance);
-  visit_detector("stance_detector_", s.stance_detector, v);
-  v("min_step_length_m", s.min_step_length_m);
+  visit_detector("stance_detector_", s.adaptive.detector, v);
+  v("min_step_length_m", s.adaptive.min_step_length_m);
   v("adaptive_accel_norm_tolerance_mps2", s.adaptive_accel_norm_tolerance_mps2);
-  v("swing_lead", s.swing_lead);
+  v("swing_lead", s.adaptive.swing_lead);
   v("zupt_a", s.zupt.a);
   v("zupt_b", s.zupt.b);
   v("height_enabled", s.height.enabled);

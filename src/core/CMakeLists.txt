@@ -11,6 +11,7 @@ add_library(footnav_core
   hmc5883l.cpp
   mag_calibration.cpp
   mpu6050.cpp
+  paper_stance.cpp
   paper_tracker.cpp
   sample_gate.cpp
   tilt_compass.cpp

@@ -1,6 +1,8 @@
 // 15-state error-state Kalman filter (Sola 2017, Sec. 5 and 7; OpenShoe, Nilsson et al. 2012).
 #include "footnav/core/eskf.hpp"
 
+#include <cmath>
+
 #include "footnav/core/conventions.hpp"
 
 namespace footnav::core {
@@ -79,9 +81,7 @@ void eskf_propagate_covariance(const EskfTransition& tr, EskfMatrix* P) {
 Eskf::Eskf(const EskfSettings& settings) : settings_(settings) { reset(Quat::identity(), Vec3{}); }
 
 void Eskf::reset(const Quat& q_b_to_w, const Vec3& gyro_bias_b) {
-  p_w_ = v_w_ = ba_ = Vec3{};
-  bg_ = gyro_bias_b;
-  q_ = q_b_to_w.normalized();
+  x_ = EskfState{Vec3{}, Vec3{}, q_b_to_w.normalized(), Vec3{}, gyro_bias_b};
   P_ = EskfMatrix{};
   const EskfSettings& s = settings_;
   for (int i = 0; i < 3; ++i) {
@@ -98,19 +98,29 @@ void Eskf::reset(const Quat& q_b_to_w, const Vec3& gyro_bias_b) {
   correction_ = EskfVector{};
 }
 
+void Eskf::relevel(const Quat& q_b_to_w) {
+  const Vec3 p_w = x_.p_w;
+  real p_var[3];
+  for (int i = 0; i < 3; ++i) p_var[i] = P_.a[kEskfP + i][kEskfP + i];
+  reset(q_b_to_w, Vec3{});
+  x_.p_w = p_w;
+  for (int i = 0; i < 3; ++i) P_.a[kEskfP + i][kEskfP + i] = p_var[i];
+  P_prior_ = P_;
+}
+
 void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
   correction_ = EskfVector{};
-  const Vec3 f_b = accel_b - ba_;
-  const Vec3 w_b = gyro_b - bg_;
+  const Vec3 f_b = accel_b - x_.ba_b;
+  const Vec3 w_b = gyro_b - x_.bg_b;
   // Attitude: q <- q (x) Exp(w dt) (Sola Eq. 260c); the specific force is rotated with the
   // mid-interval attitude, second order in dt.
   const Quat half_turn = Quat::from_rotation_vector(w_b * (dt / 2));
-  const Quat q_mid = (q_ * half_turn).normalized();
+  const Quat q_mid = (x_.q_b_to_w * half_turn).normalized();
   const Vec3 f_w = q_mid.rotate(f_b);
   const Vec3 a_w = f_w + kGravity_w;
-  p_w_ += v_w_ * dt + a_w * (dt * dt / 2);
-  v_w_ += a_w * dt;
-  q_ = (q_mid * half_turn).normalized();  // Exp(w dt) = Exp(w dt / 2)^2
+  x_.p_w += x_.v_w * dt + a_w * (dt * dt / 2);
+  x_.v_w += a_w * dt;
+  x_.q_b_to_w = (q_mid * half_turn).normalized();  // Exp(w dt) = Exp(w dt / 2)^2
 
   transition_ = EskfTransition{q_mid.to_matrix(), f_w, dt};
   eskf_propagate_covariance(transition_, &P_);
@@ -187,17 +197,32 @@ bool Eskf::update_scalar_with(const EskfVector& Ph, real S, real residual) {
   return true;
 }
 
-void Eskf::inject(const EskfVector& dx, Vec3* p_w, Vec3* v_w, Quat* q, Vec3* ba, Vec3* bg) {
-  *p_w += Vec3{dx.a[0][0], dx.a[1][0], dx.a[2][0]};
-  *v_w += Vec3{dx.a[3][0], dx.a[4][0], dx.a[5][0]};
-  // Global attitude error: R_true = Exp(dtheta) R (Sola Eq. 282 with the world-frame error).
-  *q = (Quat::from_rotation_vector({dx.a[6][0], dx.a[7][0], dx.a[8][0]}) * *q).normalized();
-  *ba += Vec3{dx.a[9][0], dx.a[10][0], dx.a[11][0]};
-  *bg += Vec3{dx.a[12][0], dx.a[13][0], dx.a[14][0]};
+namespace {
+
+Vec3 block(const EskfVector& dx, int offset) {
+  return Vec3{dx.a[offset][0], dx.a[offset + 1][0], dx.a[offset + 2][0]};
+}
+
+Vec3 clamp(const Vec3& v, real limit) {
+  Vec3 out;
+  for (int i = 0; i < 3; ++i) out[i] = std::fmax(-limit, std::fmin(limit, v[i]));
+  return out;
+}
+
+}  // namespace
+
+void EskfState::inject(const EskfVector& dx) {
+  p_w += block(dx, kEskfP);
+  v_w += block(dx, kEskfV);
+  q_b_to_w = (Quat::from_rotation_vector(block(dx, kEskfTheta)) * q_b_to_w).normalized();
+  ba_b += block(dx, kEskfBa);
+  bg_b += block(dx, kEskfBg);
 }
 
 void Eskf::inject(const EskfVector& dx) {
-  inject(dx, &p_w_, &v_w_, &q_, &ba_, &bg_);
+  x_.inject(dx);
+  x_.ba_b = clamp(x_.ba_b, settings_.max_accel_bias_mps2);
+  x_.bg_b = clamp(x_.bg_b, settings_.max_gyro_bias_rad_s);
   for (int i = 0; i < kEskfStates; ++i) correction_.a[i][0] += dx.a[i][0];
   // The reset Jacobian I - [dtheta/2]x is left out: dtheta is small after every update.
 }

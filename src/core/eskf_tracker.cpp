@@ -42,6 +42,7 @@ void EskfTracker::reset() {
   step_start_t_s_ = 0;
   step_first_sample_ = 0;
   vz_max_ = vz_min_ = 0;
+  inconsistent_s_ = 0;
   step_pending_ = false;
   pending_step_ = StepEvent{};
   last_pose_ = Pose{};
@@ -66,10 +67,22 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
   const real vv = st.zupt_velocity_std_mps * st.zupt_velocity_std_mps * scale;
   if (zd.statistic >= st.zupt_threshold_ratio * zd.threshold) {
     ++diag_.stance_without_zupt;
-  } else if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
-    ++diag_.zupts;
   } else {
-    ++faults_.rejected_updates;
+    const real v_before = filter_.v_w().norm();
+    if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
+      ++diag_.zupts;
+    } else {
+      ++faults_.rejected_updates;
+    }
+    inconsistent_s_ = v_before > st.relevel_velocity_mps ? inconsistent_s_ + dt_s : 0;
+    if (inconsistent_s_ >= st.relevel_after_s) {
+      // Tilt from gravity, the heading kept.
+      const Euler tilt = attitude_from_gravity(s.accel_b).to_euler();
+      const Euler now = filter_.q_b_to_w().to_euler();
+      filter_.relevel(Quat::from_euler(Euler{tilt.roll, tilt.pitch, now.yaw}));
+      inconsistent_s_ = 0;
+      ++faults_.attitude_resets;
+    }
   }
   if (st.use_zaru) {
     const real vw = st.zaru_rate_std_rad_s * st.zaru_rate_std_rad_s * scale;
@@ -179,6 +192,7 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
       vz_max_ = vz_min_ = 0;
       level_ref_z_m_ = filter_.p_w().z;  // the stance just left is the next step's reference
     }
+    inconsistent_s_ = 0;
     const real vz = filter_.v_w().z;
     vz_max_ = vz > vz_max_ ? vz : vz_max_;
     vz_min_ = vz < vz_min_ ? vz : vz_min_;

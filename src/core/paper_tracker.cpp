@@ -11,11 +11,11 @@ PaperTracker::PaperTracker(const PaperTrackerSettings& settings)
     : settings_(settings),
       ahrs_(settings.effective_ahrs()),
       heading_(settings.heading),
-      gait_(settings.gait),
-      zv_(settings.stance_detector),
+      gait_stance_(settings.gait),
+      adaptive_stance_(settings.adaptive),
+      stance_(settings.adaptive_stance ? static_cast<PaperStance*>(&adaptive_stance_) : &gait_stance_),
       zupt_(settings.zupt),
       height_(settings.height),
-      init_detector_(settings.gait),
       gate_(settings.gate) {
   reset();
 }
@@ -23,9 +23,8 @@ PaperTracker::PaperTracker(const PaperTrackerSettings& settings)
 void PaperTracker::reset() {
   ahrs_.reset();
   heading_.reset(0);
-  gait_.reset();
-  zv_.reset();
-  init_detector_.reset();
+  gait_stance_.reset();
+  adaptive_stance_.reset();
   zupt_.begin();
   diag_ = PaperTrackerDiagnostics{};
   faults_ = TrackerFaults{};
@@ -41,7 +40,6 @@ void PaperTracker::reset() {
   norm_still_s_ = 0;
   samples_ = 0;
   in_swing_ = false;
-  lead_head_ = lead_count_ = 0;
   steps_ = 0;
   p_w_ = step_start_w_ = Vec3{};
   step_start_t_s_ = 0;
@@ -57,11 +55,8 @@ Quat PaperTracker::navigation_attitude() const {
 }
 
 bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
-  // Stillness before the attitude is known: (|a| - g)^2 stands in for the world-frame term.
-  // With adaptive stance its own detector decides (and runs warm from the first sample): the
-  // low-passed fixed-threshold test notices a slow walk's first swing late.
-  const bool still = settings_.adaptive_stance ? zv_.update(s.accel_b, s.gyro_b, dt_s)
-                                               : init_detector_.update(Vec3{0, 0, s.accel_b.norm()}, s.gyro_b, dt_s);
+  // Stillness before the attitude is known, by the stance component's attitude-free test.
+  const bool still = stance_->still_at_startup(s.accel_b, s.gyro_b, dt_s);
   const bool mag_ok = settings_.use_magnetometer && s.has_mag && s.mag_b.is_finite();
   if (still) {
     init_accel_sum_ += s.accel_b;
@@ -111,7 +106,7 @@ bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   ahrs_.reset(Quat::from_euler(e));  // Eq. (6)
   ahrs_.set_gyro_bias(gyro_bias);
   heading_.reset(e.yaw);
-  gait_.reset();
+  stance_->restart();
   diag_.common.initialised = true;
   diag_.gyro_heading_rad = diag_.fused_heading_rad = e.yaw;
   return true;
@@ -136,26 +131,7 @@ bool PaperTracker::compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w) 
   return disturbed;
 }
 
-void PaperTracker::begin_swing_with_lead() {
-  // The newest stance samples spanning half the detector's window, oldest first.
-  const real lead_s = settings_.stance_detector.window_s / 2;
-  int n = 0;
-  real span = 0;
-  while (n < lead_count_) {
-    const int idx = (lead_head_ - 1 - n + kLeadCapacity) % kLeadCapacity;
-    if (span + lead_dt_[idx] > lead_s * real(1.0001)) break;
-    span += lead_dt_[idx];
-    ++n;
-  }
-  for (int k = 0; k < n; ++k) {
-    const int idx = (lead_head_ - n + k + kLeadCapacity) % kLeadCapacity;
-    zupt_.add(lead_accel_w_[idx], lead_dt_[idx]);
-  }
-  zupt_.mark_lead();
-  lead_head_ = lead_count_ = 0;
-}
-
-void PaperTracker::finish_step(double t_s, uint64_t index, bool too_brief, bool in_place, TrackerOutput* out) {
+void PaperTracker::finish_step(double t_s, uint64_t index, const SwingVerdict& verdict, TrackerOutput* out) {
   const Vec3 e_v = zupt_.velocity_w();
   const auto& hs = height_.settings();
   int s = 0;
@@ -167,13 +143,13 @@ void PaperTracker::finish_step(double t_s, uint64_t index, bool too_brief, bool 
   StepCorrection c = zupt_.correction(settings_.zupt.b, b_z);  // Eq. (12)
   if (hs.enabled && s == 0) c.detrend_m.z = zupt_.corrected_displacement(c).z;  // level: dz = 0
   // A swing in place (the detector saw no stepping rotation): the foot is where it began.
+  const bool in_place = verdict.in_place;
   if (in_place) c.detrend_m += zupt_.corrected_displacement(c);
   const Vec3 moved = zupt_.corrected_displacement(c);
   const Vec3 p_end = step_start_w_ + moved;
   // A swing too brief or too short to be a step (a shuffle, a fidget) still moves the foot.
-  const bool too_short = settings_.adaptive_stance &&
-                         std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
-  const bool counted = !too_brief && !too_short && !in_place;
+  const bool too_short = std::sqrt(moved.x * moved.x + moved.y * moved.y) < stance_->min_step_length_m();
+  const bool counted = !verdict.too_brief && !too_short && !in_place;
   if (in_place) {
     ++diag_.common.in_place_swings;
   } else if (!counted) {
@@ -211,128 +187,124 @@ TrackerOutput PaperTracker::finish() const {
   return out;
 }
 
-TrackerOutput PaperTracker::push(const ImuSample& in) {
-  TrackerOutput out;
+void PaperTracker::initialise(const GatedSample& g, TrackerOutput* out) {
+  Pose& pose = out->pose;
+  if (!g.usable) {
+    pose = last_pose_;
+  } else if (initialise_from_stillness(g.sample, g.dt_s)) {
+    pose.q_b_to_w = navigation_attitude();
+  } else {
+    pose.q_b_to_w = Quat::from_euler(tilt_from_gravity(g.sample.accel_b));
+  }
+  pose.t_s = g.sample.t_s;
+  last_pose_ = pose;
+}
 
-  const GatedSample g = gate_.check(in, &faults_);
+void PaperTracker::recover_attitude(const GatedSample& g) {
+  // At rest by the acceleration norm yet "moving" by the world-frame test means the attitude
+  // is wrong (gravity not where it points), and the accelerometer is fused only in stance, so
+  // it would stay wrong. Re-level from gravity, keep the heading, end the swing. An
+  // attitude-free detector has no such tell (recovering would only cut a slow foot's swing).
+  if (!(g.dt_s > 0) || !stance_->needs_attitude()) return;
+  const ImuSample& s = g.sample;
+  const bool at_rest = stance_->still_at_startup(s.accel_b, s.gyro_b, g.dt_s);
+  norm_still_s_ = at_rest ? norm_still_s_ + g.dt_s : 0;
+  if (norm_still_s_ < settings_.relevel_after_s || stance_->stance()) return;
+  const Euler tilt = tilt_from_gravity(s.accel_b);
+  const Euler now = ahrs_.attitude().to_euler();
+  ahrs_.set_attitude(Quat::from_euler(Euler{tilt.roll, tilt.pitch, now.yaw}));
+  stance_->restart();
+  norm_still_s_ = 0;
+  ++faults_.attitude_resets;
+}
+
+Quat PaperTracker::fuse_attitude_and_heading(const GatedSample& g) {
   const ImuSample& s = g.sample;
   const real dt = g.dt_s;
-  out.dt_s = dt;
-  const uint64_t index = samples_++;
-
-  if (!diag_.common.initialised && !g.usable) {
-    out.pose = last_pose_;
-    out.pose.t_s = s.t_s;
-    last_pose_ = out.pose;
-    return out;
-  }
-  if (!diag_.common.initialised) {
-    if (!initialise_from_stillness(s, dt)) {
-      out.pose.t_s = s.t_s;
-      out.pose.q_b_to_w = Quat::from_euler(tilt_from_gravity(s.accel_b));
-      last_pose_ = out.pose;
-      return out;
-    }
-    out.pose.t_s = s.t_s;
-    out.pose.q_b_to_w = navigation_attitude();
-    last_pose_ = out.pose;
-    return out;
-  }
-
-  // Recovery: at rest by the acceleration norm yet "moving" by the world-frame test means
-  // the attitude is wrong (gravity not where it points), and the accelerometer is fused only
-  // in stance, so it would stay wrong. Re-level from gravity, keep the heading, end the swing.
-  // The adaptive detector's statistic does not depend on the attitude: no recovery there (it
-  // would only cut a slow foot's swing and count a step).
-  if (dt > 0 && !settings_.adaptive_stance) {
-    const bool at_rest = init_detector_.update(Vec3{0, 0, s.accel_b.norm()}, s.gyro_b, dt);
-    norm_still_s_ = at_rest ? norm_still_s_ + dt : 0;
-    if (norm_still_s_ >= settings_.relevel_after_s && !in_stance()) {
-      const Euler tilt = tilt_from_gravity(s.accel_b);
-      const Euler now = ahrs_.attitude().to_euler();
-      ahrs_.set_attitude(Quat::from_euler(Euler{tilt.roll, tilt.pitch, now.yaw}));
-      gait_.reset();
-      zv_.reset();
-      norm_still_s_ = 0;
-      ++faults_.attitude_resets;
-    }
-  }
-
   // Attitude: time-shared fusion, the accelerometer only while the foot was still.
-  ahrs_.update(s.gyro_b, s.accel_b, dt, in_stance() && dt > 0);
+  ahrs_.update(s.gyro_b, s.accel_b, dt, stance_->stance() && dt > 0);
   const Quat& q_ahrs = ahrs_.attitude();
   const real yaw = q_ahrs.yaw();  // y of Eq. (7)
   diag_.gyro_heading_rad = yaw;
-  if (settings_.use_magnetometer) {
-    const Vec3 m = settings_.mag_calibration.apply(s.mag_b);  // Eq. (1, 2)
-    if (s.has_mag) diag_.compass_heading_rad = compass_heading(m, q_ahrs, yaw);  // Eq. (3, 4)
-    if (s.has_mag && !compass_disturbed(m, q_ahrs)) {
-      diag_.fused_heading_rad = heading_.update(yaw, diag_.compass_heading_rad, dt);  // Eq. (7, 8)
-    } else {
-      diag_.fused_heading_rad = heading_.update_gyro_only(yaw);
-    }
-    diag_.heading = heading_.diagnostics();
-    if (heading_.timed_fusion_due()) {
-      // Timed fusion: q <- p, the quaternion of the fused Euler angles (Eq. 6).
-      const Euler e = q_ahrs.to_euler();
-      ahrs_.set_attitude(Quat::from_euler(Euler{e.roll, e.pitch, diag_.fused_heading_rad}));
-      heading_.timed_fusion_done();
-      diag_.gyro_heading_rad = diag_.fused_heading_rad;
-      ++diag_.timed_fusions;
-    }
-  } else {
+  if (!settings_.use_magnetometer) {
     diag_.fused_heading_rad = yaw;
+    return navigation_attitude();
   }
-  const Quat q_nav = navigation_attitude();
-  const Vec3 accel_w = q_nav.rotate(s.accel_b);
-
-  // Gait extraction, Eq. (9) to (11), or (adaptive_stance) the adaptive SHOE detector.
-  bool stance = false;
-  if (settings_.adaptive_stance) {
-    stance = zv_.update(s.accel_b, s.gyro_b - ahrs_.gyro_bias(), dt);
+  const Vec3 m = settings_.mag_calibration.apply(s.mag_b);  // Eq. (1, 2)
+  if (s.has_mag) diag_.compass_heading_rad = compass_heading(m, q_ahrs, yaw);  // Eq. (3, 4)
+  if (s.has_mag && !compass_disturbed(m, q_ahrs)) {
+    diag_.fused_heading_rad = heading_.update(yaw, diag_.compass_heading_rad, dt);  // Eq. (7, 8)
   } else {
-    stance = gait_.update(accel_w, s.gyro_b - ahrs_.gyro_bias(), dt);
-    diag_.gait = gait_.diagnostics();
+    diag_.fused_heading_rad = heading_.update_gyro_only(yaw);
   }
+  diag_.heading = heading_.diagnostics();
+  if (heading_.timed_fusion_due()) {
+    // Timed fusion: q <- p, the quaternion of the fused Euler angles (Eq. 6).
+    const Euler e = q_ahrs.to_euler();
+    ahrs_.set_attitude(Quat::from_euler(Euler{e.roll, e.pitch, diag_.fused_heading_rad}));
+    heading_.timed_fusion_done();
+    diag_.gyro_heading_rad = diag_.fused_heading_rad;
+    ++diag_.timed_fusions;
+  }
+  return navigation_attitude();
+}
 
-  Pose& pose = out.pose;
-  pose.t_s = s.t_s;
-  pose.q_b_to_w = q_nav;
-  out.advanced = dt > 0;
-  const Vec3 accel_motion_w = accel_w + kGravity_w;
+bool PaperTracker::detect_stance(const GatedSample& g, const Vec3& accel_w) {
+  // Eq. (9) to (11), or the adaptive detector: the component the settings chose.
+  const bool stance = stance_->update(g.sample.accel_b, accel_w, g.sample.gyro_b - ahrs_.gyro_bias(), g.dt_s);
+  diag_.gait = gait_stance_.detector().diagnostics();
+  return stance;
+}
+
+void PaperTracker::advance_step(const GatedSample& g, uint64_t index, bool stance, const Vec3& accel_motion_w,
+                                TrackerOutput* out) {
+  Pose& pose = out->pose;
   if (!stance) {
     if (!in_swing_) {
       in_swing_ = true;
       zupt_.begin();
-      begin_swing_with_lead();
+      stance_->begin_swing(&zupt_);
       step_start_w_ = p_w_;
-      step_start_t_s_ = s.t_s;
+      step_start_t_s_ = g.sample.t_s;
       step_first_sample_ = index;
     }
-    zupt_.add(accel_motion_w, dt);
+    zupt_.add(accel_motion_w, g.dt_s);  // velocity and position integration of the swing
     pose.p_w = step_start_w_ + zupt_.displacement_w();
     pose.v_w = zupt_.velocity_w();
     pose.stance = false;
-    out.pose_final = false;
+    out->pose_final = false;
   } else {
     if (in_swing_) {
       in_swing_ = false;
-      const bool too_brief = settings_.adaptive_stance && zv_.diagnostics().short_swing;
-      const bool in_place = settings_.adaptive_stance && zv_.diagnostics().in_place_swing;
-      finish_step(s.t_s, index, too_brief, in_place, &out);
+      finish_step(g.sample.t_s, index, stance_->swing_verdict(), out);  // Eq. (12, 13)
     }
     pose.p_w = p_w_;
     pose.v_w = Vec3{};
     pose.stance = true;
-    if (settings_.adaptive_stance && settings_.swing_lead && dt > 0) {
-      lead_accel_w_[lead_head_] = accel_motion_w;
-      lead_dt_[lead_head_] = dt;
-      lead_head_ = (lead_head_ + 1) % kLeadCapacity;
-      if (lead_count_ < kLeadCapacity) ++lead_count_;
-    }
+    stance_->stance_sample(accel_motion_w, g.dt_s);
   }
   pose.step = steps_;
-  last_pose_ = pose;
+}
+
+TrackerOutput PaperTracker::push(const ImuSample& in) {
+  TrackerOutput out;
+  const GatedSample g = gate_.check(in, &faults_);  // time and readings checked
+  const uint64_t index = samples_++;
+  out.dt_s = g.dt_s;
+  if (!diag_.common.initialised) {
+    initialise(g, &out);
+    return out;
+  }
+  recover_attitude(g);
+  const Quat q_nav = fuse_attitude_and_heading(g);
+  const Vec3 accel_w = q_nav.rotate(g.sample.accel_b);
+  const bool stance = detect_stance(g, accel_w);
+
+  out.advanced = g.dt_s > 0;
+  out.pose.t_s = g.sample.t_s;
+  out.pose.q_b_to_w = q_nav;
+  advance_step(g, index, stance, accel_w + kGravity_w, &out);
+  last_pose_ = out.pose;
   return out;
 }
 

@@ -62,8 +62,7 @@ EskfVector transition_transpose_times(const core::EskfTransition& tr, const Eskf
 }  // namespace
 
 void RtsSmoother::push(const core::Eskf& f) {
-  records_.push_back(Record{f.p_w(), f.v_w(), f.accel_bias_b(), f.gyro_bias_b(), f.q_b_to_w(),
-                            f.covariance(), f.prior_covariance(), f.last_transition(),
+  records_.push_back(Record{f.state(), f.covariance(), f.prior_covariance(), f.last_transition(),
                             f.correction_since_predict()});
 }
 
@@ -85,12 +84,8 @@ std::vector<SmoothedState> RtsSmoother::smooth() {
         e = EskfVector{};
       }
     }
-    SmoothedState& s = out[i];
-    s.p_w = r.p_w;
-    s.v_w = r.v_w;
-    s.q_b_to_w = r.q_b_to_w;
-    core::Vec3 ba = r.ba_b, bg = r.bg_b;
-    core::Eskf::inject(e, &s.p_w, &s.v_w, &s.q_b_to_w, &ba, &bg);
+    out[i] = r.x;
+    out[i].inject(e);
   }
   return out;
 }

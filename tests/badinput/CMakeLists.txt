@@ -6,3 +6,4 @@ footnav_add_test(footnav_badinput_tests
 )
 target_link_libraries(footnav_badinput_tests PRIVATE footnav::io footnav::core)
 target_include_directories(footnav_badinput_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+target_compile_definitions(footnav_badinput_tests PRIVATE FOOTNAV_BADINPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

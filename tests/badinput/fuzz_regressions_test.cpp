@@ -8,11 +8,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include "footnav/core/conventions.hpp"
+#include "footnav/core/eskf_tracker.hpp"
 #include "footnav/core/paper_tracker.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "tracker_bytes.hpp"
@@ -262,3 +265,33 @@ TEST_F(MatFile, SoundStructurePassesTheCheck) {
 }
 
 }  // namespace
+
+// Finding 3 (fuzz_tracker, eskf-are): readings within the sensor limits (the fuzzer's own
+// input, kept in fuzz_inputs/) drove the filter's accelerometer bias estimate to 6.7 m/s^2, and
+// three seconds at rest later the zero-velocity updates still found the foot moving at 0.05 m/s.
+// The filter now bounds its bias estimates and re-levels from gravity where the foot stands
+// when that persists for relevel_after_s (counted in attitude_resets).
+TEST(FuzzRegressions, EskfRecoversFromALostFilter) {
+  std::ifstream in(std::string(FOOTNAV_BADINPUT_DIR) + "/fuzz_inputs/tracker_eskf_are_lost_filter.bin", std::ios::binary);
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const auto samples = footnav::fuzz::decode_tracker_bytes(bytes.data() + 1, bytes.size() - 1);
+  auto run = [&samples](footnav::core::EskfTrackerSettings st) {
+    st.detector.statistic = footnav::core::ZeroVelocityStatistic::kAre;  // as the input's first byte
+    st.use_level_aid = false;
+    footnav::core::EskfTracker tr(st);
+    for (const ImuSample& s : samples) tr.push(s);
+    double t = samples.back().t_s;
+    footnav::core::TrackerOutput out;
+    for (int i = 0; i < 300; ++i) out = tr.push(at_rest(t += 0.01));
+    expect_finite(out);
+    EXPECT_TRUE(out.pose.stance);
+    return std::pair<double, uint32_t>(out.pose.v_w.norm(), tr.faults().attitude_resets);
+  };
+  footnav::core::EskfTrackerSettings st;
+  const auto [v_mps, resets] = run(st);
+  EXPECT_LT(v_mps, 0.05);
+  EXPECT_GE(resets, 1u);
+  st.relevel_after_s = 1e9;  // without the recovery
+  EXPECT_GT(run(st).first, 0.05);
+}

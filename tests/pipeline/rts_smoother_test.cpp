@@ -356,12 +356,11 @@ TEST(RtsSmoother, EqualsTheBatchLeastSquaresSolution) {
   constexpr double kRel = 1e-9;
   double worst_p = 0, worst_v = 0, worst_theta = 0;
   for (size_t k = 0; k < x.size(); ++k) {
-    Vec3 p_w = x[k].p_w, v_w = x[k].v_w, ba_b = x[k].ba_b, bg_b = x[k].bg_b;
-    Quat q = x[k].q_b_to_w;
-    core::Eskf::inject(e[k], &p_w, &v_w, &q, &ba_b, &bg_b);
-    worst_p = std::max(worst_p, (sm[k].p_w - p_w).norm() / e_p);
-    worst_v = std::max(worst_v, (sm[k].v_w - v_w).norm() / e_v);
-    worst_theta = std::max(worst_theta, rotation_angle(sm[k].q_b_to_w, q) / e_theta);
+    core::EskfState batch{x[k].p_w, x[k].v_w, x[k].q_b_to_w, x[k].ba_b, x[k].bg_b};
+    batch.inject(e[k]);
+    worst_p = std::max(worst_p, (sm[k].p_w - batch.p_w).norm() / e_p);
+    worst_v = std::max(worst_v, (sm[k].v_w - batch.v_w).norm() / e_v);
+    worst_theta = std::max(worst_theta, rotation_angle(sm[k].q_b_to_w, batch.q_b_to_w) / e_theta);
   }
   EXPECT_LE(worst_p, kRel);
   EXPECT_LE(worst_v, kRel);

@@ -31,6 +31,19 @@ using EskfVector = Matrix<kEskfStates, 1>;
 /// Offsets of the error-state blocks.
 enum EskfBlock : int { kEskfP = 0, kEskfV = 3, kEskfTheta = 6, kEskfBa = 9, kEskfBg = 12 };
 
+/// The nominal state; its error state dx holds each member's offset at the EskfBlock of its
+/// name (the attitude's as a small world-frame rotation).
+struct EskfState {
+  Vec3 p_w;       ///< m, ENU
+  Vec3 v_w;       ///< m/s, ENU
+  Quat q_b_to_w;
+  Vec3 ba_b;      ///< m/s^2: accelerometer bias
+  Vec3 bg_b;      ///< rad/s: gyro bias
+
+  /// x (+) dx: R_true = Exp(dtheta_w) R (Sola Eq. 282 with the world-frame error), the rest added.
+  void inject(const EskfVector& dx);
+};
+
 struct EskfSettings {
   real accel_noise_density = real(0.2);      ///< m/s^2/sqrt(Hz): white specific-force noise, inflated for impacts
   real gyro_noise_density = real(1.5e-3);    ///< rad/s/sqrt(Hz): white angular-rate noise
@@ -42,6 +55,10 @@ struct EskfSettings {
   real init_yaw_std_rad = real(1.0e-4);      ///< rad: heading 0 defines the world's x axis
   real init_accel_bias_std_mps2 = real(0.1); ///< m/s^2
   real init_gyro_bias_std_rad_s = real(3.0e-3);  ///< rad/s, after the start-up average
+  /// Bounds of the bias estimates: beyond any MEMS sensor's (MPU-6050 zero-g offset up to
+  /// 0.08 g, zero-rate offset up to 20 deg/s), so an estimate driven there is garbage in.
+  real max_accel_bias_mps2 = real(2.0);      ///< m/s^2 per axis
+  real max_gyro_bias_rad_s = real(0.4);      ///< rad/s per axis
 };
 
 /// What one prediction used, for the smoother: F = I + blocks built from these.
@@ -58,6 +75,10 @@ class Eskf {
   /// Nominal state and covariance from the initial attitude and gyro bias.
   void reset(const Quat& q_b_to_w, const Vec3& gyro_bias_b);
 
+  /// Starts again where the foot is: position (and its variance) kept, at rest, biases zero,
+  /// the attitude given; for a filter that lost itself (garbage in).
+  void relevel(const Quat& q_b_to_w);
+
   /// Strapdown integration of one interval and covariance propagation (Sola Eq. 260, 269).
   void predict(const Vec3& accel_b, const Vec3& gyro_b, real dt_s);
 
@@ -73,11 +94,12 @@ class Eskf {
   /// height): update_scalar without the product P h^T.
   bool update_state(int index, real residual, real noise_var);
 
-  const Vec3& p_w() const { return p_w_; }
-  const Vec3& v_w() const { return v_w_; }
-  const Quat& q_b_to_w() const { return q_; }
-  const Vec3& accel_bias_b() const { return ba_; }
-  const Vec3& gyro_bias_b() const { return bg_; }
+  const EskfState& state() const { return x_; }
+  const Vec3& p_w() const { return x_.p_w; }
+  const Vec3& v_w() const { return x_.v_w; }
+  const Quat& q_b_to_w() const { return x_.q_b_to_w; }
+  const Vec3& accel_bias_b() const { return x_.ba_b; }
+  const Vec3& gyro_bias_b() const { return x_.bg_b; }
   const EskfMatrix& covariance() const { return P_; }
   /// The covariance after the last predict(), before any update (for the smoother).
   const EskfMatrix& prior_covariance() const { return P_prior_; }
@@ -86,17 +108,13 @@ class Eskf {
   const EskfVector& correction_since_predict() const { return correction_; }
   const EskfSettings& settings() const { return settings_; }
 
-  /// Applies the error state dx to the nominal state (exported for the smoother).
-  static void inject(const EskfVector& dx, Vec3* p_w, Vec3* v_w, Quat* q, Vec3* ba, Vec3* bg);
-
  private:
   void inject(const EskfVector& dx);
   /// The scalar update given P h^T and the innovation variance S = h P h^T + R.
   bool update_scalar_with(const EskfVector& Ph, real S, real residual);
 
   EskfSettings settings_;
-  Vec3 p_w_, v_w_, ba_, bg_;
-  Quat q_;
+  EskfState x_;
   EskfMatrix P_;
   EskfMatrix P_prior_;
   EskfTransition transition_;

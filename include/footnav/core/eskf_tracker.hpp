@@ -52,6 +52,12 @@ struct EskfTrackerSettings {
   /// detector.min_swing_peak_rate_rad_s), a zero-displacement update holds the foot where the
   /// swing began, with this sigma. The swing is no step.
   real in_place_position_std_m = real(0.01);
+  /// Recovery: zero-velocity updates that keep finding the foot moving faster than this for
+  /// relevel_after_s of stance mean the filter lost its attitude or biases (garbage in): it is
+  /// re-levelled from gravity where the foot stands (counted in attitude_resets). A consistent
+  /// filter's stance velocity settles within a few samples.
+  real relevel_velocity_mps = real(0.05);    ///< m/s
+  real relevel_after_s = real(1.0);          ///< s
   real init_duration_s = real(0.5);          ///< s of stillness averaged for the initial attitude
   /// Start the gyro bias at the start-up stillness's mean rate. Off: a standing foot is not a
   /// still sensor. On the slow Vicon walk the start-up mean is 0.019 rad/s about z (the foot
@@ -113,6 +119,7 @@ class EskfTracker {
   double step_start_t_s_ = 0;
   uint64_t step_first_sample_ = 0;
   real vz_max_ = 0, vz_min_ = 0;
+  real inconsistent_s_ = 0;    ///< s of stance with the ZUPT finding the foot moving
   bool step_pending_ = false;  ///< a step waits for the end of its stance
   StepEvent pending_step_;
   Pose last_pose_;

@@ -17,6 +17,7 @@
 #include "footnav/core/heading_fusion.hpp"
 #include "footnav/core/height_compensator.hpp"
 #include "footnav/core/mag_calibration.hpp"
+#include "footnav/core/paper_stance.hpp"
 #include "footnav/core/sample.hpp"
 #include "footnav/core/sample_gate.hpp"
 #include "footnav/core/tracker_output.hpp"
@@ -29,40 +30,19 @@ struct PaperTrackerSettings {
   AhrsSettings ahrs;
   HeadingFusionSettings heading;
   GaitDetectorSettings gait;
-  /// Beyond the paper (method "paper-adaptive"): stance from the adaptive-threshold SHOE
-  /// detector of zero_velocity_detector.hpp instead of Eq. (9-11), whose fixed thresholds fail
-  /// on running and crawling. The rest of the chain is the paper's. false: the pure paper.
+  /// The stance component: false, the paper's Eq. (9-11) (GaitStance); true (method
+  /// "paper-adaptive"), the adaptive-threshold detector (AdaptiveStance), whose settings follow.
   bool adaptive_stance = false;
-  ZeroVelocityDetectorSettings stance_detector = adaptive_stance_detector();
-  /// m, adaptive stance only: a swing that moves the foot less than this (horizontally, after
-  /// Eq. 12) is no step: a shuffle or a fidget while standing. It still moves the foot.
-  real min_step_length_m = real(0.1);
-  /// m/s^2, adaptive stance only: the AHRS's accelerometer gate (ahrs.accel_norm_tolerance_mps2
-  /// otherwise). The adaptive detector already asks for a quiet foot; the 1 m/s^2 gate on top
-  /// refused most of a run's short stances (Vicon run ARMSE 0.137 m; 0.081 m with 3, the other
-  /// recordings within 0.01).
+  AdaptiveStanceSettings adaptive;
+  /// m/s^2: the AHRS's accelerometer gate with the adaptive stance, which already asks for a
+  /// quiet foot (ahrs.accel_norm_tolerance_mps2 otherwise; docs/paper-method.md).
   real adaptive_accel_norm_tolerance_mps2 = real(3.0);
-  /// Adaptive stance only: a swing's integration starts half the detector's window
-  /// (stance_detector.window_s / 2) before the sample that ends the stance. The window's
-  /// statistic crosses the threshold once the motion fills part of the window, so the decision
-  /// belongs to the window's centre; from the detecting sample on, the foot's first motion
-  /// (heel-off) was lost and every stride came out short.
-  bool swing_lead = true;
 
   /// The AHRS settings the tracker runs with (the adaptive gate applied).
   AhrsSettings effective_ahrs() const {
     AhrsSettings a = ahrs;
     if (adaptive_stance) a.accel_norm_tolerance_mps2 = adaptive_accel_norm_tolerance_mps2;
     return a;
-  }
-  /// The adaptive stance detector as the paper's chain uses it: no hysteresis. The chain's
-  /// Eq. (12) integrates from the stance's end, so a stance held by hysteresis alone while the
-  /// foot already rolls off loses the start of the swing (Vicon walk ARMSE 0.059 -> 0.053 m,
-  /// xio-short 0.52 % -> 0.23 %); the duration and step-length rules keep the step count.
-  static ZeroVelocityDetectorSettings adaptive_stance_detector() {
-    ZeroVelocityDetectorSettings s;
-    s.hysteresis_ratio = real(1);
-    return s;
   }
   ZuptSmootherSettings zupt;
   HeightCompensatorSettings height;
@@ -71,9 +51,8 @@ struct PaperTrackerSettings {
   /// s of stillness averaged to initialise the attitude (start-up calibration).
   real init_duration_s = real(1.0);
   /// Start the gyro bias at the start-up stillness's mean rate. Off: a standing foot is not a
-  /// still sensor (it settles, sways), and that mean taken as bias turned whole walks (the
-  /// slow Vicon walk: ARMSE 0.46 m against 0.21 m from zero) and made every later rest look
-  /// like motion (gaitmap's walk: 306 m). The AHRS's integral term estimates the bias in stance.
+  /// still sensor (it settles, sways); the AHRS's integral term estimates the bias in stance
+  /// (docs/paper-method.md).
   bool init_gyro_bias_from_stillness = false;
   real init_min_duration_s = real(0.2);  ///< s: initialise with less if the walk starts sooner
   SampleGateSettings gate;             ///< time and reading checks
@@ -109,27 +88,31 @@ class PaperTracker {
   const PaperTrackerSettings& settings() const { return settings_; }
   const PaperTrackerDiagnostics& diagnostics() const { return diag_; }
   const TrackerFaults& faults() const { return faults_; }
-  const GaitDetector& gait_detector() const { return gait_; }
+  /// The Eq. (9-11) detector (its C1 / C2 segment counts; idle with the adaptive stance).
+  const GaitDetector& gait_detector() const { return gait_stance_.detector(); }
   uint32_t steps() const { return steps_; }
   uint64_t samples() const { return samples_; }
 
  private:
+  // The stages of push(), in order.
+  void initialise(const GatedSample& g, TrackerOutput* out);
+  void recover_attitude(const GatedSample& g);
+  Quat fuse_attitude_and_heading(const GatedSample& g);
+  bool detect_stance(const GatedSample& g, const Vec3& accel_w);
+  void advance_step(const GatedSample& g, uint64_t index, bool stance, const Vec3& accel_motion_w, TrackerOutput* out);
+
   bool initialise_from_stillness(const ImuSample& s, real dt_s);
   Quat navigation_attitude() const;
   bool compass_disturbed(const Vec3& mag_cal, const Quat& q_b_to_w);
-  /// Eq. (12-13) at the end of a swing. too_brief: the swing was shorter than a step's; in_place:
-  /// the detector saw no stepping rotation, so the correction also takes the displacement out.
-  /// Fills out->swing, and out->step when the swing is a step.
-  void finish_step(double t_s, uint64_t index, bool too_brief, bool in_place, TrackerOutput* out);
-  /// Feeds the swing's lead (swing_lead) to the step integration just begun.
-  void begin_swing_with_lead();
-  bool in_stance() const { return settings_.adaptive_stance ? zv_.stance() : gait_.stance(); }
+  /// Eq. (12-13) at the end of a swing: fills out->swing, and out->step when it is a step.
+  void finish_step(double t_s, uint64_t index, const SwingVerdict& verdict, TrackerOutput* out);
 
   PaperTrackerSettings settings_;
   Ahrs ahrs_;
   HeadingFusion heading_;
-  GaitDetector gait_;
-  ZeroVelocityDetector zv_;  ///< used instead of gait_ when adaptive_stance
+  GaitStance gait_stance_;
+  AdaptiveStance adaptive_stance_;
+  PaperStance* stance_;  ///< the one of the two the settings chose
   ZuptSmoother zupt_;
   HeightCompensator height_;
   PaperTrackerDiagnostics diag_;
@@ -137,7 +120,6 @@ class PaperTracker {
   SampleGate gate_;
 
   // Start-up averaging before the first step.
-  GaitDetector init_detector_;
   Vec3 init_accel_sum_, init_gyro_sum_, init_mag_sum_;
   uint32_t init_count_ = 0, init_mag_count_ = 0;
   real init_still_s_ = 0;
@@ -151,11 +133,6 @@ class PaperTracker {
   real norm_still_s_ = 0;   ///< s: at rest by the acceleration norm (attitude-free)
   uint64_t samples_ = 0;
   bool in_swing_ = false;
-  // The last stance samples (motion acceleration, world frame, and dt): a swing's lead.
-  static constexpr int kLeadCapacity = ZeroVelocityDetector::kCapacity / 2 + 1;
-  Vec3 lead_accel_w_[kLeadCapacity];
-  real lead_dt_[kLeadCapacity] = {};
-  int lead_head_ = 0, lead_count_ = 0;
   uint32_t steps_ = 0;
   Vec3 p_w_;               ///< m: position at the last stance (final)
   Vec3 step_start_w_;      ///< m: position when the current swing began

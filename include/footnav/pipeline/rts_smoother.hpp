@@ -17,10 +17,7 @@
 
 namespace footnav::pipeline {
 
-struct SmoothedState {
-  core::Vec3 p_w, v_w;
-  core::Quat q_b_to_w;
-};
+using SmoothedState = core::EskfState;
 
 class RtsSmoother {
  public:
@@ -37,8 +34,7 @@ class RtsSmoother {
 
  private:
   struct Record {
-    core::Vec3 p_w, v_w, ba_b, bg_b;
-    core::Quat q_b_to_w;
+    core::EskfState x;  ///< posterior nominal state
     core::EskfMatrix p_post, p_prior;
     core::EskfTransition transition;
     core::EskfVector correction;
