@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 DEMO_DIR ?= $(BUILD)/demo
 
-.PHONY: all deps configure build test demo bench clean test-sanitize fuzz size firmware-test
+.PHONY: all deps configure build test demo bench clean test-sanitize fuzz size firmware-test golden
 
 all: build
 
@@ -21,6 +21,11 @@ build: configure
 # installed (scripts/install-deps.sh --cross), and skips it otherwise.
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Rewrites tests/golden/*.txt (steps and trajectories of every method) after an intended change.
+golden: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target footnav_write_golden
+	@$(BUILD)/tests/golden/footnav_write_golden $(CURDIR)/tests/golden
 
 # The core on the Cortex-M3 (docs/firmware.md). `make size` ends with the lines
 # "paper flash=N ram=N" and "eskf flash=N ram=N" (bytes, the tracker alone).
