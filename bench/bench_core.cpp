@@ -2,10 +2,10 @@
 // items_per_second is samples per second on one core.
 #include <benchmark/benchmark.h>
 
-#include "footnav/core/eskf_tracker.hpp"
-#include "footnav/core/gait_detector.hpp"
-#include "footnav/core/paper_tracker.hpp"
-#include "footnav/core/zero_velocity_detector.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/detectors/gait_detector.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
+#include "footnav/core/detectors/zero_velocity_detector.hpp"
 #include "footnav/pipeline/rts_smoother.hpp"
 #include "footnav/pipeline/track.hpp"
 #include "long_walk.hpp"

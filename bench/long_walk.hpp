@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/sample.hpp"
+#include "footnav/core/tracker/sample.hpp"
 
 namespace footnav::bench {
 

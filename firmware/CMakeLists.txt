@@ -31,7 +31,7 @@ target_compile_options(footnav_core PRIVATE -Wdouble-promotion)
 # The eskf hook: built when the core lists it.
 file(READ ${FOOTNAV_ROOT}/src/core/CMakeLists.txt core_list)
 string(REGEX MATCH "eskf[a-z_]*\\.cpp" eskf_src "${core_list}")
-if(eskf_src AND EXISTS ${FOOTNAV_ROOT}/include/footnav/core/eskf_tracker.hpp)
+if(eskf_src AND EXISTS ${FOOTNAV_ROOT}/include/footnav/core/eskf/eskf_tracker.hpp)
   set(FOOTNAV_FW_HAVE_ESKF ON)
 else()
   set(FOOTNAV_FW_HAVE_ESKF OFF)

@@ -7,9 +7,9 @@
 #include "board.hpp"
 #include "walk_record.hpp"
 #if FOOTNAV_FW_TRACKER == 1
-#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
 #elif FOOTNAV_FW_TRACKER == 2
-#include "footnav/core/eskf_tracker.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
 #endif
 
 namespace {

@@ -4,11 +4,11 @@
 #include <cstdint>
 
 #include "board.hpp"
-#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
 #include "tracker_report.hpp"
 #include "walk_table.inc"  // kWalkConfig, kWalk[], kWalkSamples (generated)
 #if defined(FOOTNAV_FW_HAVE_ESKF)
-#include "footnav/core/eskf_tracker.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
 #endif
 
 namespace {

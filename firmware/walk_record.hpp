@@ -5,9 +5,9 @@
 
 #include <cstdint>
 
-#include "footnav/core/hmc5883l.hpp"
-#include "footnav/core/mpu6050.hpp"
-#include "footnav/core/sample.hpp"
+#include "footnav/core/sensors/hmc5883l.hpp"
+#include "footnav/core/sensors/mpu6050.hpp"
+#include "footnav/core/tracker/sample.hpp"
 
 namespace footnav::fw {
 

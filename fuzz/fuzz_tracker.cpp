@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/pipeline/methods.hpp"
 #include "footnav/pipeline/stream_track.hpp"
 #include "footnav/pipeline/track.hpp"

@@ -10,7 +10,7 @@
 #include <limits>
 #include <vector>
 
-#include "footnav/core/sample.hpp"
+#include "footnav/core/tracker/sample.hpp"
 
 namespace footnav::fuzz {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/pipeline/methods.hpp"
 #include "tracker_bytes.hpp"
 

@@ -23,10 +23,10 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "footnav/core/eskf_tracker.hpp"
-#include "footnav/core/gait_detector.hpp"
-#include "footnav/core/paper_tracker.hpp"
-#include "footnav/core/zero_velocity_detector.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/detectors/gait_detector.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
+#include "footnav/core/detectors/zero_velocity_detector.hpp"
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/io/footnav_csv.hpp"
 #include "footnav/io/read_recording.hpp"

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "footnav/core/mag_calibration.hpp"
+#include "footnav/core/sensors/mag_calibration.hpp"
 #include "json_output.hpp"
 #include "reader_options.hpp"
 

@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "footnav/core/mag_calibration.hpp"
+#include "footnav/core/sensors/mag_calibration.hpp"
 #include "footnav/pipeline/track.hpp"
 #include "footnav/sim/simulate.hpp"
 #include "json_output.hpp"

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "footnav/core/mag_calibration.hpp"
+#include "footnav/core/sensors/mag_calibration.hpp"
 #include "footnav/io/error.hpp"
 #include "footnav/io/recording.hpp"
 #include "footnav/pipeline/track.hpp"

@@ -2,7 +2,7 @@
 # Debian's gcc-arm-none-eabi + newlib. Usage:
 #   cmake -S firmware -B build-cortex-m3 --toolchain cmake/toolchains/arm-none-eabi.cmake
 # or the "cortex-m3" preset (the core alone). The part has no FPU, so the core's scalar is
-# float (FOOTNAV_REAL_FLOAT, see include/footnav/core/real.hpp) and floating point is done in
+# float (FOOTNAV_REAL_FLOAT, see include/footnav/core/math/real.hpp) and floating point is done in
 # software (-mfloat-abi=soft, the default for this -mcpu).
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)

@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "board.hpp"
-#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
 #include "stm32f103.hpp"
 #include "walk_record.hpp"
 

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/hmc5883l.hpp"
-#include "footnav/core/mpu6050.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/sensors/hmc5883l.hpp"
+#include "footnav/core/sensors/mpu6050.hpp"
 #include "footnav/sim/simulate.hpp"
 
 namespace {

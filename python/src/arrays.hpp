@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "footnav/core/sample.hpp"
+#include "footnav/core/tracker/sample.hpp"
 
 namespace footnav::python {
 

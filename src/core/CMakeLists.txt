@@ -1,22 +1,27 @@
 # footnav::core: the portable estimator. Standard library only, no heap after construction,
 # no exceptions, no RTTI, no I/O: the flags below make the compiler hold us to it.
 add_library(footnav_core
-  ahrs.cpp
-  eskf.cpp
-  eskf_tracker.cpp
-  ellipsoid_fit.cpp
-  gait_detector.cpp
-  heading_fusion.cpp
-  height_compensator.cpp
-  hmc5883l.cpp
-  mag_calibration.cpp
-  mpu6050.cpp
-  paper_stance.cpp
-  paper_tracker.cpp
-  sample_gate.cpp
-  tilt_compass.cpp
-  zero_velocity_detector.cpp
-  zupt_smoother.cpp
+  # the tracker contract
+  tracker/sample_gate.cpp
+  # sensors and their calibration
+  sensors/ellipsoid_fit.cpp
+  sensors/hmc5883l.cpp
+  sensors/mag_calibration.cpp
+  sensors/mpu6050.cpp
+  sensors/tilt_compass.cpp
+  # stance detectors
+  detectors/gait_detector.cpp
+  detectors/zero_velocity_detector.cpp
+  # the paper's chain
+  paper/ahrs.cpp
+  paper/heading_fusion.cpp
+  paper/height_compensator.cpp
+  paper/paper_stance.cpp
+  paper/paper_tracker.cpp
+  paper/zupt_smoother.cpp
+  # the error-state Kalman filter
+  eskf/eskf.cpp
+  eskf/eskf_tracker.cpp
 )
 add_library(footnav::core ALIAS footnav_core)
 set_target_properties(footnav_core PROPERTIES EXPORT_NAME core OUTPUT_NAME footnav_core)

@@ -5,7 +5,7 @@
 // sample numbers, anything else is taken as seconds.
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "readers.hpp"
 #include "table_reader.hpp"
 

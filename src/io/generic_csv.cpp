@@ -4,7 +4,7 @@
 // line, else runs of spaces.
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "readers.hpp"
 #include "table_reader.hpp"
 

@@ -8,7 +8,7 @@
 // (nanoseconds when the values are that large: other exports count ns since 1970).
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "readers.hpp"
 #include "table_reader.hpp"
 

@@ -5,7 +5,7 @@
 //   10 filtered ts (s), 11 unfiltered ts (s), 12 predicted ts (s), 13 freq (Hz),
 //   14-16 m_x..m_z (gauss)
 // Time is the filtered timestamp (s since 1970: kept as the file has it). "+nan" fields occur.
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "readers.hpp"
 #include "table_reader.hpp"
 

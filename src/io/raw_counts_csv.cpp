@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "table_reader.hpp"
 #include "text_scan.hpp"
 

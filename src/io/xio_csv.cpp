@@ -4,7 +4,7 @@
 //   user manual: calibrated data at 256 Hz).
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "readers.hpp"
 #include "table_reader.hpp"
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/eval/stance.hpp"
 #include "footnav/report/decimate.hpp"
 #include "footnav/report/svg.hpp"

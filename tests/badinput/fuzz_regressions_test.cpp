@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/eskf_tracker.hpp"
-#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "tracker_bytes.hpp"
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "footnav/core/ahrs.hpp"
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/paper/ahrs.hpp"
+#include "footnav/core/math/conventions.hpp"
 
 using namespace footnav::core;
 

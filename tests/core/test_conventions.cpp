@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/quat.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/math/quat.hpp"
 
 using namespace footnav::core;
 

@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/eskf.hpp"
-#include "footnav/core/eskf_tracker.hpp"
-#include "footnav/core/small_matrix.hpp"
-#include "footnav/core/zero_velocity_detector.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/eskf/eskf.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/math/small_matrix.hpp"
+#include "footnav/core/detectors/zero_velocity_detector.hpp"
 #include "footnav/sim/simulate.hpp"
 
 using namespace footnav::core;

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/gait_detector.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/detectors/gait_detector.hpp"
 
 using namespace footnav::core;
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/heading_fusion.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/paper/heading_fusion.hpp"
 
 using namespace footnav::core;
 

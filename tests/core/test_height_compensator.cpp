@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "footnav/core/height_compensator.hpp"
+#include "footnav/core/paper/height_compensator.hpp"
 
 using namespace footnav::core;
 

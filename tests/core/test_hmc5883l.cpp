@@ -1,7 +1,7 @@
 // HMC5883L decoding against the datasheet's figures [DS Table 9, data output registers].
 #include <gtest/gtest.h>
 
-#include "footnav/core/hmc5883l.hpp"
+#include "footnav/core/sensors/hmc5883l.hpp"
 
 using namespace footnav::core;
 using namespace footnav::core::hmc5883l;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "footnav/core/mag_calibration.hpp"
+#include "footnav/core/sensors/mag_calibration.hpp"
 
 using namespace footnav::core;
 

@@ -1,8 +1,8 @@
 // MPU-6050 decoding against the datasheet's figures [PS 6.1, 6.2; RM 4.4, 4.5, 4.17-4.19].
 #include <gtest/gtest.h>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/mpu6050.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/sensors/mpu6050.hpp"
 
 using namespace footnav::core;
 using namespace footnav::core::mpu6050;

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <new>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/eskf_tracker.hpp"
-#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
 
 using namespace footnav::core;
 

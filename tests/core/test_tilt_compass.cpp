@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/tilt_compass.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/sensors/tilt_compass.hpp"
 
 using namespace footnav::core;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "footnav/core/zupt_smoother.hpp"
+#include "footnav/core/paper/zupt_smoother.hpp"
 
 using namespace footnav::core;
 

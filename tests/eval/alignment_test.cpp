@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/eval/alignment.hpp"
 
 namespace footnav::eval {

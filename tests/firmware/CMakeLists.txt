@@ -26,7 +26,7 @@ target_link_libraries(footnav_firmware_tests PRIVATE footnav::core)
 target_include_directories(footnav_firmware_tests PRIVATE ${fw_dir} ${CMAKE_CURRENT_BINARY_DIR}/table)
 add_dependencies(footnav_firmware_tests footnav_fw_table_gen)
 set_source_files_properties(test_qemu_vs_host.cpp PROPERTIES OBJECT_DEPENDS ${fw_table})
-if(eskf_src AND EXISTS ${PROJECT_SOURCE_DIR}/include/footnav/core/eskf_tracker.hpp)
+if(eskf_src AND EXISTS ${PROJECT_SOURCE_DIR}/include/footnav/core/eskf/eskf_tracker.hpp)
   target_compile_definitions(footnav_firmware_tests PRIVATE FOOTNAV_FW_HAVE_ESKF)
 endif()
 

@@ -17,12 +17,12 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
 #include "walk_record.hpp"
 #include "walk_table.inc"
 #if defined(FOOTNAV_FW_HAVE_ESKF)
-#include "footnav/core/eskf_tracker.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
 #endif
 
 namespace {

@@ -1,7 +1,7 @@
 // Each reader on a few lines written here in its layout (not copies of the real files).
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "test_util.hpp"
 

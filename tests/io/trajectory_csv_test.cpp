@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/io/truth_csv.hpp"
 #include "test_util.hpp"
 

@@ -25,7 +25,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/eval/manifest.hpp"
 #include "footnav/eval/run_manifest.hpp"
 #include "test_paths.hpp"

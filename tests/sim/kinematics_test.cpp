@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/sim/simulate.hpp"
 
 namespace footnav::sim {

@@ -5,7 +5,7 @@
 #include <complex>
 #include <vector>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/sim/simulate.hpp"
 
 namespace footnav::sim {

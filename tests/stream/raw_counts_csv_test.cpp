@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "footnav/core/conventions.hpp"
+#include "footnav/core/math/conventions.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "walk_lines.hpp"
 

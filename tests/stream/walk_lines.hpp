@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/paper_tracker.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
 #include "footnav/io/raw_counts_csv.hpp"
 #include "footnav/sim/simulate.hpp"
 

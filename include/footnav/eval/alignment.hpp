@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "footnav/core/vec3.hpp"
+#include "footnav/core/math/vec3.hpp"
 
 namespace footnav::eval {
 

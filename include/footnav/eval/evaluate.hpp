@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "footnav/core/sample.hpp"
+#include "footnav/core/tracker/sample.hpp"
 #include "footnav/eval/manifest.hpp"
 #include "footnav/eval/metrics.hpp"
 #include "footnav/eval/result.hpp"

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "footnav/core/vec3.hpp"
+#include "footnav/core/math/vec3.hpp"
 #include "footnav/eval/trajectory.hpp"
 
 namespace footnav::eval {

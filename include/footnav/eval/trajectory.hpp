@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "footnav/core/sample.hpp"
+#include "footnav/core/tracker/sample.hpp"
 
 namespace footnav::eval {
 

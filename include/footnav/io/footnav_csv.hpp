@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/sample.hpp"
+#include "footnav/core/tracker/sample.hpp"
 #include "footnav/io/error.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "footnav/io/recording.hpp"

@@ -16,9 +16,9 @@
 #include <string>
 #include <string_view>
 
-#include "footnav/core/hmc5883l.hpp"
-#include "footnav/core/mpu6050.hpp"
-#include "footnav/core/sample.hpp"
+#include "footnav/core/sensors/hmc5883l.hpp"
+#include "footnav/core/sensors/mpu6050.hpp"
+#include "footnav/core/tracker/sample.hpp"
 #include "footnav/io/error.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "footnav/io/recording.hpp"

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "footnav/core/sample.hpp"
+#include "footnav/core/tracker/sample.hpp"
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/io/error.hpp"
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/quat.hpp"
-#include "footnav/core/vec3.hpp"
+#include "footnav/core/math/quat.hpp"
+#include "footnav/core/math/vec3.hpp"
 #include "footnav/io/error.hpp"
 
 namespace footnav::io {

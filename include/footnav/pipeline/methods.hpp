@@ -7,10 +7,10 @@
 #include <string_view>
 #include <vector>
 
-#include "footnav/core/eskf.hpp"
-#include "footnav/core/eskf_tracker.hpp"
-#include "footnav/core/paper_tracker.hpp"
-#include "footnav/core/tracker_output.hpp"
+#include "footnav/core/eskf/eskf.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
+#include "footnav/core/tracker/tracker_output.hpp"
 
 namespace footnav::pipeline {
 

@@ -13,7 +13,7 @@
 
 #include <vector>
 
-#include "footnav/core/eskf.hpp"
+#include "footnav/core/eskf/eskf.hpp"
 
 namespace footnav::pipeline {
 

@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "footnav/core/tracker_output.hpp"
-#include "footnav/core/zupt_smoother.hpp"
+#include "footnav/core/tracker/tracker_output.hpp"
+#include "footnav/core/paper/zupt_smoother.hpp"
 
 namespace footnav::pipeline {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/eskf_tracker.hpp"
-#include "footnav/core/mag_calibration.hpp"
-#include "footnav/core/paper_tracker.hpp"
-#include "footnav/core/sample.hpp"
+#include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/sensors/mag_calibration.hpp"
+#include "footnav/core/paper/paper_tracker.hpp"
+#include "footnav/core/tracker/sample.hpp"
 #include "footnav/pipeline/methods.hpp"
 
 namespace footnav::pipeline {

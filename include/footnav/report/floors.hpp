@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "footnav/core/vec3.hpp"
+#include "footnav/core/math/vec3.hpp"
 
 namespace footnav::report {
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "footnav/core/gait_detector.hpp"
+#include "footnav/core/detectors/gait_detector.hpp"
 #include "footnav/eval/metrics.hpp"
 #include "footnav/eval/trajectory.hpp"
 #include "footnav/pipeline/track.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/gait_detector.hpp"
+#include "footnav/core/detectors/gait_detector.hpp"
 #include "footnav/eval/trajectory.hpp"
 #include "footnav/pipeline/track.hpp"
 #include "footnav/report/floors.hpp"

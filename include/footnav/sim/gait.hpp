@@ -12,9 +12,9 @@
 // movement, so part of them happens in the toe pivot of heel-off.
 #pragma once
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/quat.hpp"
-#include "footnav/core/vec3.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/math/quat.hpp"
+#include "footnav/core/math/vec3.hpp"
 
 namespace footnav::sim {
 

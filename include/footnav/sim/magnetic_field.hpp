@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/vec3.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/math/vec3.hpp"
 
 namespace footnav::sim {
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "footnav/core/conventions.hpp"
-#include "footnav/core/sample.hpp"
+#include "footnav/core/math/conventions.hpp"
+#include "footnav/core/tracker/sample.hpp"
 #include "footnav/sim/magnetic_field.hpp"
 #include "footnav/sim/random.hpp"
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "footnav/core/sample.hpp"
+#include "footnav/core/tracker/sample.hpp"
 #include "footnav/sim/scenarios.hpp"
 #include "footnav/sim/sensor_model.hpp"
 #include "footnav/sim/truth.hpp"

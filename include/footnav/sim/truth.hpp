@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "footnav/core/quat.hpp"
-#include "footnav/core/vec3.hpp"
+#include "footnav/core/math/quat.hpp"
+#include "footnav/core/math/vec3.hpp"
 
 namespace footnav::sim {
 

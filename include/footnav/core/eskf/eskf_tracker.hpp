@@ -1,0 +1,107 @@
+// The zero-velocity-aided error-state Kalman filter as one streaming tracker (the field's
+// standard since Foxlin 2005 and OpenShoe): start-up attitude from gravity in the first stance
+// -> strapdown prediction (eskf.hpp) -> zero-velocity detection (zero_velocity_detector.hpp)
+// -> on every stance sample a zero-velocity update (ZUPT) and a zero angular rate update
+// (ZARU) -> at the first stance after a level step, a height pseudo-measurement (the paper's
+// Eq. (13) height classes: a step whose height change is below level_step_max_m is level).
+//
+// Causal: push(sample) returns the filtered pose of that sample at once (tracker_output.hpp).
+// A step is final at the last sample of the stance that ends it, where the zero-velocity
+// updates have settled: it is emitted at the next swing's first sample, or by finish().
+// Memory is fixed at construction; push() never allocates. docs/eskf.md gives the equations.
+#pragma once
+
+#include <cstdint>
+
+#include "footnav/core/eskf/eskf.hpp"
+#include "footnav/core/tracker/sample.hpp"
+#include "footnav/core/tracker/sample_gate.hpp"
+#include "footnav/core/tracker/tracker_output.hpp"
+#include "footnav/core/detectors/zero_velocity_detector.hpp"
+
+namespace footnav::core {
+
+/// How each default was chosen, with the figures: docs/eskf.md, "Settings".
+struct EskfTrackerSettings {
+  EskfSettings filter;
+  ZeroVelocityDetectorSettings detector;
+  real reference_dt_s = real(0.01);          ///< s: the update noises below are per sample at this interval
+  real zupt_velocity_std_mps = real(0.015);  ///< m/s per sample at reference_dt_s (OpenShoe: 0.01)
+  real zupt_threshold_ratio = real(0.65);    ///< ZUPT only where T < ratio * threshold: the quiet core of a stance
+  bool use_zaru = false;                     ///< zero angular rate update in stance (off: the foot rolls heel to toe)
+  real zaru_rate_std_rad_s = real(0.02);     ///< rad/s per sample at reference_dt_s: stance micro-rotation
+  bool use_yaw_rate_update = false;          ///< world-vertical rate = 0 in stance (off: the foot pivots in turns)
+  real yaw_rate_std_rad_s = real(0.05);      ///< rad/s per sample at reference_dt_s
+  real yaw_rate_gate = real(0.1);            ///< only where T < gate * threshold (mid-stance, no pivot)
+  bool use_level_aid = true;                 ///< height pseudo-measurement after level steps (paper Eq. 13 in spirit)
+  real level_step_max_m = real(0.1);         ///< m: |height change| of a level step (a stair is >= 0.15 m)
+  real level_height_std_m = real(0.01);      ///< m per sample at reference_dt_s
+  real min_step_length_m = real(0);          ///< m: a swing moving the foot less (horizontally) is not a step
+  real in_place_position_std_m = real(0.01); ///< m: sigma of the zero-displacement update after a swing in place
+  real relevel_velocity_mps = real(0.05);    ///< m/s: ZUPTs finding the foot faster than this ...
+  real relevel_after_s = real(1.0);          ///< s: ... for this long of stance re-level the filter (attitude_resets)
+  real init_duration_s = real(0.5);          ///< s of stillness averaged for the initial attitude
+  bool init_gyro_bias_from_stillness = false;  ///< start the gyro bias at the start-up mean (off: a standing foot sways)
+  real init_min_duration_s = real(0.1);      ///< s: initialise with less if the walk starts sooner
+  SampleGateSettings gate;                   ///< time and reading checks
+};
+
+struct EskfTrackerDiagnostics {
+  CommonDiagnostics common;
+  uint32_t zupts = 0;         ///< zero-velocity updates applied
+  uint32_t stance_without_zupt = 0;  ///< stance samples above zupt_threshold_ratio * threshold
+  uint32_t level_aids = 0;    ///< height pseudo-measurements applied
+  uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
+  ZeroVelocityDiagnostics detector;
+};
+
+class EskfTracker {
+ public:
+  explicit EskfTracker(const EskfTrackerSettings& settings = {});
+
+  void reset();
+  TrackerOutput push(const ImuSample& sample);
+  /// The end of the input: emits the last step, still waiting for its stance to end.
+  TrackerOutput finish();
+
+  const EskfTrackerSettings& settings() const { return settings_; }
+  const Eskf& filter() const { return filter_; }
+  const EskfTrackerDiagnostics& diagnostics() const { return diag_; }
+  const TrackerFaults& faults() const { return faults_; }
+  uint32_t steps() const { return steps_; }
+  uint64_t samples() const { return samples_; }
+
+ private:
+  void initialise();
+  void stance_updates(const ImuSample& s, real dt_s, bool first_stance_sample);
+
+  EskfTrackerSettings settings_;
+  Eskf filter_;
+  ZeroVelocityDetector detector_;
+  EskfTrackerDiagnostics diag_;
+  TrackerFaults faults_;
+  SampleGate gate_;
+
+  Vec3 init_accel_sum_, init_gyro_sum_;
+  uint32_t init_count_ = 0;
+  real init_still_s_ = 0;
+
+  uint64_t samples_ = 0;
+  bool in_swing_ = false;
+  uint32_t steps_ = 0;
+  bool level_ref_valid_ = false;
+  real level_ref_z_m_ = 0;   ///< m: height of the stance the current level reference belongs to
+  bool level_active_ = false;  ///< the current stance follows a level step
+  Vec3 step_start_w_;        ///< m: position at the last stance sample before the swing
+  Vec3 swing_start_w_;       ///< m: position at the swing's first sample (the in-place hold)
+  double step_start_t_s_ = 0;
+  uint64_t step_first_sample_ = 0;
+  real vz_max_ = 0, vz_min_ = 0;
+  real inconsistent_s_ = 0;    ///< s of stance with the ZUPT finding the foot moving
+  bool step_pending_ = false;  ///< a step waits for the end of its stance
+  StepEvent pending_step_;
+  Pose last_pose_;
+  uint64_t last_index_ = 0;    ///< index of last_pose_
+};
+
+}  // namespace footnav::core

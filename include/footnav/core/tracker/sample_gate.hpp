@@ -1,0 +1,54 @@
+// The checks every sample passes before a tracker uses it (docs/errors.md): its time and its
+// readings, with the same rules and the same counters for every method.
+//
+// Time: the sample's own clock, checked, never assumed. A NaN time holds the state; a clock
+// that goes back restarts from that sample (the output clock is shifted so that it never goes
+// back); an interval beyond max_dt_s is a gap, bridged with the last regular interval (the
+// motion in the gap is unknown either way). Readings: NaN/Inf or beyond any sensor's range is
+// a fault, not a measurement: the last usable readings stand in with dt = 0. A bad
+// magnetometer reading only drops the magnetometer of that sample.
+#pragma once
+
+#include <cstdint>
+
+#include "footnav/core/tracker/sample.hpp"
+#include "footnav/core/tracker/tracker_output.hpp"
+
+namespace footnav::core {
+
+struct SampleGateSettings {
+  real max_dt_s = real(0.1);           ///< s: a longer interval is a gap (counted, then bridged)
+  real accel_limit_mps2 = real(1000);  ///< m/s^2 (~100 g), beyond any foot-mounted MEMS range
+  real gyro_limit_rad_s = real(70);    ///< rad/s (~4000 deg/s), twice the common +-2000 deg/s range
+  real mag_limit_uT = real(5000);      ///< uT, ~100 x the Earth's field (AK8963 range 4912 uT)
+  /// Full-scale ranges for flagging saturation (a clipped sample is still used); 0 = unknown.
+  real accel_full_scale_mps2 = 0;      ///< m/s^2
+  real gyro_full_scale_rad_s = 0;      ///< rad/s
+};
+
+struct GatedSample {
+  ImuSample sample;   ///< on the output clock; the last usable readings when !usable
+  real dt_s = 0;      ///< s: the interval to integrate over, 0 when the sample is not integrated
+  bool usable = false;  ///< the accelerometer and gyro readings are this sample's own
+  bool first = false;   ///< the first sample with a time
+};
+
+class SampleGate {
+ public:
+  explicit SampleGate(const SampleGateSettings& settings = {}) : settings_(settings) {}
+  void reset();
+  /// Checks one sample, counting what is wrong with it in `faults`.
+  GatedSample check(const ImuSample& in, TrackerFaults* faults);
+  const SampleGateSettings& settings() const { return settings_; }
+
+ private:
+  SampleGateSettings settings_;
+  bool have_time_ = false;
+  double last_t_s_ = 0;       ///< s: input clock of the last sample
+  double time_offset_s_ = 0;  ///< s: added to the input clock so output time never goes back
+  double last_out_t_s_ = 0;   ///< s: output clock of the last sample
+  real last_dt_s_ = 0;        ///< s: the last regular interval, used to bridge a gap
+  Vec3 last_accel_b_, last_gyro_b_;  ///< the last usable readings
+};
+
+}  // namespace footnav::core

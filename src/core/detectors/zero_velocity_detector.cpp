@@ -1,0 +1,189 @@
+// Zero-velocity detectors of Skog et al. (IEEE TBME 2010) and Zheng & Peng (2016) Eq. (9-11),
+// with the adaptive threshold, hysteresis and duration rules of footnav (docs/eskf.md).
+#include "footnav/core/detectors/zero_velocity_detector.hpp"
+
+#include <cmath>
+
+#include "footnav/core/math/conventions.hpp"
+
+namespace footnav::core {
+
+const char* to_string(ZeroVelocityStatistic s) {
+  switch (s) {
+    case ZeroVelocityStatistic::kShoe: return "shoe";
+    case ZeroVelocityStatistic::kAre: return "are";
+    case ZeroVelocityStatistic::kMag: return "mag";
+    case ZeroVelocityStatistic::kMv: return "mv";
+    case ZeroVelocityStatistic::kPaper: return "paper";
+  }
+  return "?";
+}
+
+ZeroVelocityDetector::ZeroVelocityDetector(const ZeroVelocityDetectorSettings& settings)
+    : settings_(settings) {
+  // The settings' logarithms, once (the threshold adapts in ln T).
+  ln_threshold_ = std::log(settings_.threshold);
+  ln_threshold_min_ = std::log(settings_.threshold_min);
+  ln_threshold_max_ = std::log(settings_.threshold_max);
+  ln_peak_ratio_ = std::log(settings_.peak_ratio);
+  reset();
+}
+
+real ZeroVelocityDetector::ExpCache::operator()(real x) {
+  if (x != x_) {
+    x_ = x;
+    value_ = std::exp(x);
+  }
+  return value_;
+}
+
+void ZeroVelocityDetector::reset() {
+  diag_ = ZeroVelocityDiagnostics{};
+  head_ = count_ = 0;
+  stance_ = true;
+  seen_swing_ = false;
+  ln_peak_ = ln_floor_ = ln_threshold_;
+  block_head_ = blocks_ = 0;
+  block_elapsed_s_ = 0;
+  candidate_s_ = swing_s_ = 0;
+  swing_peak_rate_sq_ = 0;
+}
+
+real ZeroVelocityDetector::statistic(const ZeroVelocityDetectorSettings& s, const Vec3* a,
+                                     const Vec3* w, int n) {
+  if (n <= 0) return 0;
+  const real inv_va = real(1) / (s.accel_noise_mps2 * s.accel_noise_mps2);
+  const real inv_vw = real(1) / (s.gyro_noise_rad_s * s.gyro_noise_rad_s);
+  const real g = kStandardGravity_mps2;
+  Vec3 mean;
+  for (int k = 0; k < n; ++k) mean += a[k];
+  mean = mean / real(n);
+  real sum = 0;
+  switch (s.statistic) {
+    case ZeroVelocityStatistic::kShoe: {  // Skog Eq. (8): GLRT with unknown gravity direction
+      const Vec3 up = mean.normalized() * g;
+      for (int k = 0; k < n; ++k)
+        sum += (a[k] - up).squared_norm() * inv_va + w[k].squared_norm() * inv_vw;
+      return sum / real(6 * n);
+    }
+    case ZeroVelocityStatistic::kAre:  // Skog Eq. (11): angular rate energy
+      for (int k = 0; k < n; ++k) sum += w[k].squared_norm() * inv_vw;
+      return sum / real(3 * n);
+    case ZeroVelocityStatistic::kMag:  // Skog Eq. (10): acceleration magnitude
+      for (int k = 0; k < n; ++k) {
+        const real d = a[k].norm() - g;
+        sum += d * d * inv_va;
+      }
+      return sum / real(n);
+    case ZeroVelocityStatistic::kMv:  // Skog Eq. (9): acceleration moving variance
+      for (int k = 0; k < n; ++k) sum += (a[k] - mean).squared_norm() * inv_va;
+      return sum / real(3 * n);
+    case ZeroVelocityStatistic::kPaper: {  // Zheng & Peng Eq. (9-11): C1 || C2 anywhere in the window
+      real worst = 0;
+      for (int k = 0; k < n; ++k) {
+        const real d = a[k].norm() - g;
+        const real c1 = d * d / s.paper_accel_threshold_mps2_sq;
+        const real c2 = w[k].squared_norm() / s.paper_gyro_threshold_rad_s_sq;
+        worst = c1 > worst ? c1 : worst;
+        worst = c2 > worst ? c2 : worst;
+      }
+      return worst;
+    }
+  }
+  return 0;
+}
+
+bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) {
+  const ZeroVelocityDetectorSettings& s = settings_;
+  accel_[head_] = accel_b;
+  gyro_[head_] = gyro_b;
+  dt_[head_] = dt_s;
+  head_ = (head_ + 1) % kCapacity;
+  if (count_ < kCapacity) ++count_;
+
+  // The newest samples that span window_s (each sample's own dt: rate independent).
+  Vec3 a[kCapacity], w[kCapacity];
+  int n = 0;
+  real span = 0;
+  while (n < count_) {
+    const int idx = (head_ - 1 - n + kCapacity) % kCapacity;
+    if (n > 0 && span >= s.window_s) break;
+    span += dt_[idx];
+    ++n;
+  }
+  for (int k = 0; k < n; ++k) {  // oldest first
+    const int idx = (head_ - n + k + kCapacity) % kCapacity;
+    a[k] = accel_[idx];
+    w[k] = gyro_[idx];
+  }
+  const real T = statistic(s, a, w, n);
+  const real ln_t = std::log(T > real(1e-12) ? T : real(1e-12));
+
+  // Threshold: fixed, or adapted to the gait's stance floor and swing peak (ln T).
+  real ln_thr = ln_threshold_;
+  if (s.adaptive) {
+    // Sliding extrema of ln T over memory_s: block kBlocks-1 is the one being filled.
+    if (blocks_ == 0 || block_elapsed_s_ >= s.memory_s / kBlocks) {
+      block_head_ = (block_head_ + 1) % kBlocks;
+      if (blocks_ < kBlocks) ++blocks_;
+      block_min_[block_head_] = block_max_[block_head_] = ln_t;
+      block_elapsed_s_ = 0;
+    }
+    block_elapsed_s_ += dt_s;
+    block_min_[block_head_] = ln_t < block_min_[block_head_] ? ln_t : block_min_[block_head_];
+    block_max_[block_head_] = ln_t > block_max_[block_head_] ? ln_t : block_max_[block_head_];
+    ln_floor_ = ln_peak_ = ln_t;
+    for (int b = 0; b < blocks_; ++b) {
+      ln_floor_ = block_min_[b] < ln_floor_ ? block_min_[b] : ln_floor_;
+      ln_peak_ = block_max_[b] > ln_peak_ ? block_max_[b] : ln_peak_;
+    }
+    if (seen_swing_) {
+      const real by_floor = ln_floor_ + s.adaptive_fraction * (ln_peak_ - ln_floor_);
+      const real by_peak = ln_peak_ - ln_peak_ratio_;
+      ln_thr = by_floor > by_peak ? by_floor : by_peak;
+    }
+    const real lo = ln_threshold_min_, hi = ln_threshold_max_;
+    ln_thr = ln_thr < lo ? lo : (ln_thr > hi ? hi : ln_thr);
+  }
+  // The exponentials change only when the floor or the peak does: cached.
+  const real thr = exp_threshold_(ln_thr);
+  const bool raw = T < (stance_ ? thr * s.hysteresis_ratio : thr);
+
+  diag_.statistic = T;
+  diag_.threshold = thr;
+  diag_.floor = exp_floor_(ln_floor_);
+  diag_.peak = exp_peak_(ln_peak_);
+  diag_.raw_stance = raw;
+  diag_.swing_ended = false;
+  diag_.short_swing = false;
+  diag_.in_place_swing = false;
+
+  if (!stance_ || !raw) {  // the swing's samples, the first one included (squared: no sqrt per sample)
+    const real rate_sq = gyro_b.squared_norm();
+    if (stance_) swing_peak_rate_sq_ = 0;
+    swing_peak_rate_sq_ = rate_sq > swing_peak_rate_sq_ ? rate_sq : swing_peak_rate_sq_;
+  }
+  if (stance_) {
+    if (!raw) {  // motion: the swing starts at once (no ZUPT on a moving foot)
+      stance_ = false;
+      seen_swing_ = true;
+      swing_s_ = dt_s;
+      candidate_s_ = 0;
+    }
+  } else {
+    swing_s_ += dt_s;
+    candidate_s_ = raw ? candidate_s_ + dt_s : real(0);
+    if (raw && candidate_s_ >= s.min_stance_s) {
+      stance_ = true;
+      diag_.swing_ended = true;
+      diag_.last_swing_s = swing_s_ - candidate_s_;
+      diag_.short_swing = diag_.last_swing_s < s.min_swing_s;
+      diag_.swing_peak_rate_rad_s = std::sqrt(swing_peak_rate_sq_);
+      diag_.in_place_swing = diag_.swing_peak_rate_rad_s < s.min_swing_peak_rate_rad_s;
+      candidate_s_ = 0;
+    }
+  }
+  return stance_;
+}
+
+}  // namespace footnav::core

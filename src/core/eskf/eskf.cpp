@@ -1,0 +1,230 @@
+// 15-state error-state Kalman filter (Sola 2017, Sec. 5 and 7; OpenShoe, Nilsson et al. 2012).
+#include "footnav/core/eskf/eskf.hpp"
+
+#include <cmath>
+
+#include "footnav/core/math/conventions.hpp"
+
+namespace footnav::core {
+
+namespace {
+
+// Rows [r0, r0+3) of M += B * rows [s0, s0+3) of M, for all 15 columns.
+void add_block_rows(EskfMatrix* M, int r0, const Mat3& B, int s0) {
+  for (int j = 0; j < kEskfStates; ++j) {
+    const real x0 = M->a[s0][j], x1 = M->a[s0 + 1][j], x2 = M->a[s0 + 2][j];
+    for (int i = 0; i < 3; ++i)
+      M->a[r0 + i][j] += B.m[i][0] * x0 + B.m[i][1] * x1 + B.m[i][2] * x2;
+  }
+}
+
+// The update P+ = P - K (P H^T)^T for the optimal gain K = P H^T S^-1: symmetric by
+// construction (it equals P - P H^T S^-1 H P), so only the upper triangle is computed and then
+// mirrored. Exactly the Joseph form's value for the optimal gain at a third of its cost; it
+// stays positive definite here because every update observes states the prediction keeps
+// well above rounding (docs/eskf.md, "Covariance update").
+template <int M>
+void subtract_gain_product(const Matrix<kEskfStates, M>& K, const Matrix<kEskfStates, M>& PHt,
+                           EskfMatrix* P) {
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = i; j < kEskfStates; ++j) {
+      real s = 0;
+      for (int k = 0; k < M; ++k) s += K.a[i][k] * PHt.a[j][k];
+      P->a[i][j] -= s;
+    }
+  for (int i = 1; i < kEskfStates; ++i)
+    for (int j = 0; j < i; ++j) P->a[i][j] = P->a[j][i];
+}
+
+}  // namespace
+
+void eskf_apply_transition(const EskfTransition& tr, EskfMatrix* M) {
+  // F = I + [dt I at (p, v)], [-[f_w]x dt at (v, theta)], [-R dt at (v, ba)], [-R dt at (theta, bg)].
+  // Rows in the order p, v, theta so each reads rows not yet modified.
+  const real dt = tr.dt_s;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < kEskfStates; ++j) M->a[kEskfP + i][j] += dt * M->a[kEskfV + i][j];
+  const Mat3 minus_skew_f = Mat3::skew(tr.f_w) * (-dt);
+  const Mat3 minus_r = tr.r_b_to_w * (-dt);
+  add_block_rows(M, kEskfV, minus_skew_f, kEskfTheta);
+  add_block_rows(M, kEskfV, minus_r, kEskfBa);
+  add_block_rows(M, kEskfTheta, minus_r, kEskfBg);
+}
+
+void eskf_propagate_covariance(const EskfTransition& tr, EskfMatrix* P) {
+  eskf_apply_transition(tr, P);  // M = F P, whole rows
+  // P' = M F^T as column operations on M, only where j >= i (upper triangle), then mirrored.
+  // Columns in the order p, v, theta so each reads columns not yet modified.
+  const real dt = tr.dt_s;
+  const Mat3 minus_skew_f = Mat3::skew(tr.f_w) * (-dt);
+  const Mat3 minus_r = tr.r_b_to_w * (-dt);
+  real (*a)[kEskfStates] = P->a;
+  for (int i = 0; i < kEskfP + 3; ++i)
+    for (int k = 0; k < 3; ++k) a[i][kEskfP + k] += dt * a[i][kEskfV + k];
+  for (int i = 0; i < kEskfV + 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      real s = 0;
+      for (int l = 0; l < 3; ++l)
+        s += minus_skew_f.m[k][l] * a[i][kEskfTheta + l] + minus_r.m[k][l] * a[i][kEskfBa + l];
+      a[i][kEskfV + k] += s;
+    }
+  for (int i = 0; i < kEskfTheta + 3; ++i)
+    for (int k = 0; k < 3; ++k) {
+      real s = 0;
+      for (int l = 0; l < 3; ++l) s += minus_r.m[k][l] * a[i][kEskfBg + l];
+      a[i][kEskfTheta + k] += s;
+    }
+  for (int i = 1; i < kEskfStates; ++i)
+    for (int j = 0; j < i; ++j) a[i][j] = a[j][i];
+}
+
+Eskf::Eskf(const EskfSettings& settings) : settings_(settings) { reset(Quat::identity(), Vec3{}); }
+
+void Eskf::reset(const Quat& q_b_to_w, const Vec3& gyro_bias_b) {
+  x_ = EskfState{Vec3{}, Vec3{}, q_b_to_w.normalized(), Vec3{}, gyro_bias_b};
+  P_ = EskfMatrix{};
+  const EskfSettings& s = settings_;
+  for (int i = 0; i < 3; ++i) {
+    P_.a[kEskfP + i][kEskfP + i] = s.init_position_std_m * s.init_position_std_m;
+    P_.a[kEskfV + i][kEskfV + i] = s.init_velocity_std_mps * s.init_velocity_std_mps;
+    P_.a[kEskfBa + i][kEskfBa + i] = s.init_accel_bias_std_mps2 * s.init_accel_bias_std_mps2;
+    P_.a[kEskfBg + i][kEskfBg + i] = s.init_gyro_bias_std_rad_s * s.init_gyro_bias_std_rad_s;
+  }
+  P_.a[kEskfTheta][kEskfTheta] = P_.a[kEskfTheta + 1][kEskfTheta + 1] =
+      s.init_tilt_std_rad * s.init_tilt_std_rad;
+  P_.a[kEskfTheta + 2][kEskfTheta + 2] = s.init_yaw_std_rad * s.init_yaw_std_rad;
+  P_prior_ = P_;
+  transition_ = EskfTransition{Mat3::identity(), Vec3{}, 0};
+  correction_ = EskfVector{};
+}
+
+void Eskf::relevel(const Quat& q_b_to_w) {
+  const Vec3 p_w = x_.p_w;
+  real p_var[3];
+  for (int i = 0; i < 3; ++i) p_var[i] = P_.a[kEskfP + i][kEskfP + i];
+  reset(q_b_to_w, Vec3{});
+  x_.p_w = p_w;
+  for (int i = 0; i < 3; ++i) P_.a[kEskfP + i][kEskfP + i] = p_var[i];
+  P_prior_ = P_;
+}
+
+void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
+  correction_ = EskfVector{};
+  const Vec3 f_b = accel_b - x_.ba_b;
+  const Vec3 w_b = gyro_b - x_.bg_b;
+  // Attitude: q <- q (x) Exp(w dt) (Sola Eq. 260c); the specific force is rotated with the
+  // mid-interval attitude, second order in dt.
+  const Quat half_turn = Quat::from_rotation_vector(w_b * (dt / 2));
+  const Quat q_mid = (x_.q_b_to_w * half_turn).normalized();
+  const Vec3 f_w = q_mid.rotate(f_b);
+  const Vec3 a_w = f_w + kGravity_w;
+  x_.p_w += x_.v_w * dt + a_w * (dt * dt / 2);
+  x_.v_w += a_w * dt;
+  x_.q_b_to_w = (q_mid * half_turn).normalized();  // Exp(w dt) = Exp(w dt / 2)^2
+
+  transition_ = EskfTransition{q_mid.to_matrix(), f_w, dt};
+  eskf_propagate_covariance(transition_, &P_);
+
+  // Process noise from continuous densities (rate independent). White specific force
+  // integrates into velocity (dt) and position (dt^3/3, cross dt^2/2); isotropic noise stays
+  // isotropic in the world frame.
+  const EskfSettings& s = settings_;
+  const real qa = s.accel_noise_density * s.accel_noise_density;
+  const real qg = s.gyro_noise_density * s.gyro_noise_density;
+  const real qba = s.accel_bias_walk * s.accel_bias_walk;
+  const real qbg = s.gyro_bias_walk * s.gyro_bias_walk;
+  for (int i = 0; i < 3; ++i) {
+    P_.a[kEskfP + i][kEskfP + i] += qa * dt * dt * dt / 3;
+    P_.a[kEskfP + i][kEskfV + i] += qa * dt * dt / 2;
+    P_.a[kEskfV + i][kEskfP + i] += qa * dt * dt / 2;
+    P_.a[kEskfV + i][kEskfV + i] += qa * dt;
+    P_.a[kEskfTheta + i][kEskfTheta + i] += qg * dt;
+    P_.a[kEskfBa + i][kEskfBa + i] += qba * dt;
+    P_.a[kEskfBg + i][kEskfBg + i] += qbg * dt;
+  }
+  P_prior_ = P_;
+}
+
+bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
+  Mat3 S = P_.block3(o, o);
+  for (int i = 0; i < 3; ++i) S.m[i][i] += noise_var[i];
+  Mat3 S_inv;
+  if (!invert3(S, &S_inv)) return false;
+  // K = P H^T S^-1, with P H^T the three columns at o.
+  Matrix<kEskfStates, 3> PHt, K;
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int k = 0; k < 3; ++k) PHt.a[i][k] = P_.a[i][o + k];
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int k = 0; k < 3; ++k)
+      K.a[i][k] = PHt.a[i][0] * S_inv.m[0][k] + PHt.a[i][1] * S_inv.m[1][k] + PHt.a[i][2] * S_inv.m[2][k];
+  EskfVector dx;
+  for (int i = 0; i < kEskfStates; ++i)
+    dx.a[i][0] = K.a[i][0] * residual.x + K.a[i][1] * residual.y + K.a[i][2] * residual.z;
+  if (!dx.is_finite()) return false;
+
+  subtract_gain_product<3>(K, PHt, &P_);
+  inject(dx);
+  return true;
+}
+
+bool Eskf::update_scalar(const EskfVector& h, real residual, real noise_var) {
+  EskfVector Ph;  // P h^T
+  for (int i = 0; i < kEskfStates; ++i) {
+    real s = 0;
+    for (int j = 0; j < kEskfStates; ++j) s += P_.a[i][j] * h.a[j][0];
+    Ph.a[i][0] = s;
+  }
+  real S = noise_var;
+  for (int i = 0; i < kEskfStates; ++i) S += h.a[i][0] * Ph.a[i][0];
+  return update_scalar_with(Ph, S, residual);
+}
+
+bool Eskf::update_state(int index, real residual, real noise_var) {
+  EskfVector Ph;  // P h^T: the column at index
+  for (int i = 0; i < kEskfStates; ++i) Ph.a[i][0] = P_.a[i][index];
+  return update_scalar_with(Ph, Ph.a[index][0] + noise_var, residual);
+}
+
+bool Eskf::update_scalar_with(const EskfVector& Ph, real S, real residual) {
+  if (!(S > real(0)) || !std::isfinite(S)) return false;
+  EskfVector K, dx;
+  for (int i = 0; i < kEskfStates; ++i) {
+    K.a[i][0] = Ph.a[i][0] / S;
+    dx.a[i][0] = K.a[i][0] * residual;
+  }
+  subtract_gain_product<1>(K, Ph, &P_);
+  inject(dx);
+  return true;
+}
+
+namespace {
+
+Vec3 block(const EskfVector& dx, int offset) {
+  return Vec3{dx.a[offset][0], dx.a[offset + 1][0], dx.a[offset + 2][0]};
+}
+
+Vec3 clamp(const Vec3& v, real limit) {
+  Vec3 out;
+  for (int i = 0; i < 3; ++i) out[i] = std::fmax(-limit, std::fmin(limit, v[i]));
+  return out;
+}
+
+}  // namespace
+
+void EskfState::inject(const EskfVector& dx) {
+  p_w += block(dx, kEskfP);
+  v_w += block(dx, kEskfV);
+  q_b_to_w = (Quat::from_rotation_vector(block(dx, kEskfTheta)) * q_b_to_w).normalized();
+  ba_b += block(dx, kEskfBa);
+  bg_b += block(dx, kEskfBg);
+}
+
+void Eskf::inject(const EskfVector& dx) {
+  x_.inject(dx);
+  x_.ba_b = clamp(x_.ba_b, settings_.max_accel_bias_mps2);
+  x_.bg_b = clamp(x_.bg_b, settings_.max_gyro_bias_rad_s);
+  for (int i = 0; i < kEskfStates; ++i) correction_.a[i][0] += dx.a[i][0];
+  // The reset Jacobian I - [dtheta/2]x is left out: dtheta is small after every update.
+}
+
+}  // namespace footnav::core

@@ -1,0 +1,260 @@
+// Zero-velocity-aided ESKF tracker (Foxlin 2005; Nilsson et al. 2012; docs/eskf.md).
+#include "footnav/core/eskf/eskf_tracker.hpp"
+
+#include <cmath>
+
+#include "footnav/core/math/conventions.hpp"
+
+namespace footnav::core {
+
+namespace {
+
+/// Roll and pitch that turn the mean specific force to +z (zero yaw): the first stance.
+Quat attitude_from_gravity(const Vec3& accel_mean_b) {
+  const Vec3 up_b = accel_mean_b.normalized();
+  const Euler e{std::atan2(up_b.y, up_b.z), std::atan2(-up_b.x, std::sqrt(up_b.y * up_b.y + up_b.z * up_b.z)), 0};
+  return Quat::from_euler(e);
+}
+
+}  // namespace
+
+EskfTracker::EskfTracker(const EskfTrackerSettings& settings)
+    : settings_(settings), filter_(settings.filter), detector_(settings.detector), gate_(settings.gate) {
+  reset();
+}
+
+void EskfTracker::reset() {
+  filter_.reset(Quat::identity(), Vec3{});
+  detector_.reset();
+  diag_ = EskfTrackerDiagnostics{};
+  faults_ = TrackerFaults{};
+  gate_.reset();
+  init_accel_sum_ = init_gyro_sum_ = Vec3{};
+  init_count_ = 0;
+  init_still_s_ = 0;
+  samples_ = 0;
+  in_swing_ = false;
+  steps_ = 0;
+  level_ref_valid_ = false;
+  level_ref_z_m_ = 0;
+  level_active_ = false;
+  step_start_w_ = swing_start_w_ = Vec3{};
+  step_start_t_s_ = 0;
+  step_first_sample_ = 0;
+  vz_max_ = vz_min_ = 0;
+  inconsistent_s_ = 0;
+  step_pending_ = false;
+  pending_step_ = StepEvent{};
+  last_pose_ = Pose{};
+  last_index_ = 0;
+}
+
+void EskfTracker::initialise() {
+  const Vec3 a = init_accel_sum_ / real(init_count_);
+  const Vec3 w = settings_.init_gyro_bias_from_stillness ? init_gyro_sum_ / real(init_count_) : Vec3{};
+  filter_.reset(attitude_from_gravity(a), w);
+  diag_.common.initialised = true;
+  level_ref_valid_ = true;
+  level_ref_z_m_ = 0;
+  level_active_ = true;  // the start-up stance is the height reference
+}
+
+void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stance_sample) {
+  const EskfTrackerSettings& st = settings_;
+  // Per-sample variances scaled by reference_dt / dt: the same information per second of stance.
+  const real scale = st.reference_dt_s / (dt_s > real(1e-6) ? dt_s : real(1e-6));
+  const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
+  const real vv = st.zupt_velocity_std_mps * st.zupt_velocity_std_mps * scale;
+  if (zd.statistic >= st.zupt_threshold_ratio * zd.threshold) {
+    ++diag_.stance_without_zupt;
+  } else {
+    const real v_before = filter_.v_w().norm();
+    if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
+      ++diag_.zupts;
+    } else {
+      ++faults_.rejected_updates;
+    }
+    inconsistent_s_ = v_before > st.relevel_velocity_mps ? inconsistent_s_ + dt_s : 0;
+    if (inconsistent_s_ >= st.relevel_after_s) {
+      // Tilt from gravity, the heading kept.
+      const Euler tilt = attitude_from_gravity(s.accel_b).to_euler();
+      const Euler now = filter_.q_b_to_w().to_euler();
+      filter_.relevel(Quat::from_euler(Euler{tilt.roll, tilt.pitch, now.yaw}));
+      inconsistent_s_ = 0;
+      ++faults_.attitude_resets;
+    }
+  }
+  if (st.use_zaru) {
+    const real vw = st.zaru_rate_std_rad_s * st.zaru_rate_std_rad_s * scale;
+    if (!filter_.update_block(kEskfBg, s.gyro_b - filter_.gyro_bias_b(), {vw, vw, vw}))
+      ++faults_.rejected_updates;
+  }
+  if (st.use_yaw_rate_update && zd.statistic < st.yaw_rate_gate * zd.threshold) {
+    // z = 0 = (R (gyro - bg))_z. With R_true = Exp(dtheta) R: d/d dtheta = [u_y, -u_x, 0]
+    // (u = R w), d/d dbg = -(row z of R).
+    const Mat3 r = filter_.q_b_to_w().to_matrix();
+    const Vec3 u = filter_.q_b_to_w().rotate(s.gyro_b - filter_.gyro_bias_b());
+    EskfVector h;
+    h.a[kEskfTheta + 0][0] = u.y;
+    h.a[kEskfTheta + 1][0] = -u.x;
+    for (int j = 0; j < 3; ++j) h.a[kEskfBg + j][0] = -r.m[2][j];
+    const real vy = st.yaw_rate_std_rad_s * st.yaw_rate_std_rad_s * scale;
+    if (filter_.update_scalar(h, -u.z, vy)) {
+      ++diag_.yaw_rate_updates;
+    } else {
+      ++faults_.rejected_updates;
+    }
+  }
+  if (st.use_level_aid) {
+    if (first_stance_sample) {
+      // Paper Eq. (13) in spirit: a step that changed height less than a stair is level.
+      level_active_ = level_ref_valid_ && std::fabs(filter_.p_w().z - level_ref_z_m_) < st.level_step_max_m;
+    }
+    if (level_active_) {
+      const real vz = st.level_height_std_m * st.level_height_std_m * scale;
+      if (filter_.update_state(kEskfP + 2, level_ref_z_m_ - filter_.p_w().z, vz)) {
+        if (first_stance_sample) ++diag_.level_aids;
+      } else {
+        ++faults_.rejected_updates;
+      }
+    }
+  }
+}
+
+TrackerOutput EskfTracker::push(const ImuSample& in) {
+  TrackerOutput out;
+  const uint64_t index = samples_++;
+  const GatedSample g = gate_.check(in, &faults_);
+  const ImuSample& s = g.sample;
+  out.pose = last_pose_;
+  out.pose.t_s = s.t_s;
+  out.pose.step = steps_;
+  // A sample that is not integrated holds the pose (the detector needs an interval).
+  if (!g.first && g.dt_s <= 0) {
+    last_pose_ = out.pose;
+    last_index_ = index;
+    return out;
+  }
+  if (g.first && !g.usable) {
+    last_pose_ = out.pose;
+    last_index_ = index;
+    return out;
+  }
+  const real dt = g.first ? settings_.reference_dt_s : g.dt_s;  // the first sample only feeds the detector
+
+  const bool stance = detector_.update(s.accel_b, s.gyro_b, dt);
+  const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
+  diag_.detector = zd;
+
+  if (!diag_.common.initialised) {
+    // Start-up: average the first stillness; initialise once long enough, or when the walk starts.
+    if (stance) {
+      init_accel_sum_ += s.accel_b;
+      init_gyro_sum_ += s.gyro_b;
+      ++init_count_;
+      init_still_s_ += dt;
+      if (init_still_s_ >= settings_.init_duration_s) initialise();
+    } else if (init_still_s_ >= settings_.init_min_duration_s) {
+      initialise();
+    } else {
+      init_accel_sum_ = init_gyro_sum_ = Vec3{};
+      init_count_ = 0;
+      init_still_s_ = 0;
+    }
+    if (!diag_.common.initialised) {
+      out.pose.stance = stance;
+      last_pose_ = out.pose;
+      last_index_ = index;
+      return out;
+    }
+  }
+
+  // The step that ended at the last stance is final now that the foot moves again.
+  if (!stance && !in_swing_ && step_pending_) {
+    out.step_ended = true;
+    out.step = pending_step_;
+    out.step.p_end_w = last_pose_.p_w;
+    out.step.p_end_sample = last_index_;
+    step_pending_ = false;
+  }
+  const Vec3 p_before_w = last_pose_.p_w;
+  filter_.predict(s.accel_b, s.gyro_b, dt);
+  out.dt_s = dt;
+  out.advanced = true;
+
+  if (!stance) {
+    if (!in_swing_) {
+      in_swing_ = true;
+      step_start_w_ = p_before_w;
+      swing_start_w_ = filter_.p_w();
+      step_start_t_s_ = s.t_s;
+      step_first_sample_ = index;
+      vz_max_ = vz_min_ = 0;
+      level_ref_z_m_ = filter_.p_w().z;  // the stance just left is the next step's reference
+    }
+    inconsistent_s_ = 0;
+    const real vz = filter_.v_w().z;
+    vz_max_ = vz > vz_max_ ? vz : vz_max_;
+    vz_min_ = vz < vz_min_ ? vz : vz_min_;
+  } else {
+    bool first_stance_sample = false;
+    if (in_swing_) {
+      in_swing_ = false;
+      const Vec3 moved = filter_.p_w() - swing_start_w_;
+      const bool too_short = std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
+      if (zd.in_place_swing) {
+        // The foot did not step: it is where the swing began.
+        ++diag_.common.in_place_swings;
+        const real vp = settings_.in_place_position_std_m * settings_.in_place_position_std_m;
+        if (!filter_.update_block(kEskfP, swing_start_w_ - filter_.p_w(), {vp, vp, vp}))
+          ++faults_.rejected_updates;
+      } else if (zd.short_swing || too_short) {
+        ++diag_.common.short_swings;
+      } else {
+        first_stance_sample = true;
+        StepEvent& e = pending_step_;
+        e = StepEvent{};
+        e.index = ++steps_;
+        e.t_start_s = step_start_t_s_;
+        e.t_end_s = s.t_s;
+        e.first_sample = step_first_sample_;
+        e.samples = uint32_t(index - step_first_sample_);
+        e.p_start_w = step_start_w_;
+        e.velocity_error_w = filter_.v_w();
+        e.vz_max_mps = vz_max_;
+        e.vz_min_mps = vz_min_;
+        const real dz = filter_.p_w().z - level_ref_z_m_;
+        e.height_class = std::fabs(dz) < settings_.level_step_max_m ? 0 : (dz > 0 ? 1 : -1);
+      }
+    }
+    stance_updates(s, dt, first_stance_sample);
+    if (first_stance_sample) {
+      pending_step_.heading_rad = filter_.q_b_to_w().to_euler().yaw;
+      step_pending_ = true;
+    }
+  }
+
+  out.pose.p_w = filter_.p_w();
+  out.pose.v_w = filter_.v_w();
+  out.pose.q_b_to_w = filter_.q_b_to_w();
+  out.pose.stance = stance;
+  out.pose.step = steps_;
+  last_pose_ = out.pose;
+  last_index_ = index;
+  return out;
+}
+
+TrackerOutput EskfTracker::finish() {
+  TrackerOutput out;
+  out.pose = last_pose_;
+  if (step_pending_) {
+    out.step_ended = true;
+    out.step = pending_step_;
+    out.step.p_end_w = last_pose_.p_w;
+    out.step.p_end_sample = last_index_;
+    step_pending_ = false;
+  }
+  return out;
+}
+
+}  // namespace footnav::core
