@@ -123,6 +123,11 @@ struct StreamTracker::Impl {
       if (out.step_ended) smooth_steps.push_back(out.step);
       return;
     }
+    if (out.pose_final && pending.empty()) {  // nothing waits: out at once (every ESKF pose)
+      if (out.step_ended) emit_step(out.step);
+      emit_pose(pending_first++, out.pose);
+      return;
+    }
     pending.push_back({out.pose, out.dt_s, out.pose_final});
     if (out.swing_ended) {
       apply_swing_correction(out.swing, [this](uint64_t i, core::Pose** pose, core::real* dt_s) {

@@ -203,10 +203,11 @@ Vec3 block(const EskfVector& dx, int offset) {
   return Vec3{dx.a[offset][0], dx.a[offset + 1][0], dx.a[offset + 2][0]};
 }
 
-Vec3 clamp(const Vec3& v, real limit) {
-  Vec3 out;
-  for (int i = 0; i < 3; ++i) out[i] = std::fmax(-limit, std::fmin(limit, v[i]));
-  return out;
+void clamp(Vec3* v, real limit) {
+  for (int i = 0; i < 3; ++i) {
+    real& x = (*v)[i];
+    x = x > limit ? limit : (x < -limit ? -limit : x);
+  }
 }
 
 }  // namespace
@@ -221,8 +222,8 @@ void EskfState::inject(const EskfVector& dx) {
 
 void Eskf::inject(const EskfVector& dx) {
   x_.inject(dx);
-  x_.ba_b = clamp(x_.ba_b, settings_.max_accel_bias_mps2);
-  x_.bg_b = clamp(x_.bg_b, settings_.max_gyro_bias_rad_s);
+  clamp(&x_.ba_b, settings_.max_accel_bias_mps2);
+  clamp(&x_.bg_b, settings_.max_gyro_bias_rad_s);
   for (int i = 0; i < kEskfStates; ++i) correction_.a[i][0] += dx.a[i][0];
   // The reset Jacobian I - [dtheta/2]x is left out: dtheta is small after every update.
 }

@@ -68,13 +68,14 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
   if (zd.statistic >= st.zupt_threshold_ratio * zd.threshold) {
     ++diag_.stance_without_zupt;
   } else {
-    const real v_before = filter_.v_w().norm();
+    const real v_before_sq = filter_.v_w().squared_norm();
     if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
       ++diag_.zupts;
     } else {
       ++faults_.rejected_updates;
     }
-    inconsistent_s_ = v_before > st.relevel_velocity_mps ? inconsistent_s_ + dt_s : 0;
+    const bool moving = v_before_sq > st.relevel_velocity_mps * st.relevel_velocity_mps;
+    inconsistent_s_ = moving ? inconsistent_s_ + dt_s : 0;
     if (inconsistent_s_ >= st.relevel_after_s) {
       // Tilt from gravity, the heading kept.
       const Euler tilt = attitude_from_gravity(s.accel_b).to_euler();

@@ -115,8 +115,8 @@ class Eskf {
 
   EskfSettings settings_;
   EskfState x_;
-  EskfMatrix P_;
-  EskfMatrix P_prior_;
+  alignas(64) EskfMatrix P_;
+  alignas(64) EskfMatrix P_prior_;
   EskfTransition transition_;
   EskfVector correction_;
 };

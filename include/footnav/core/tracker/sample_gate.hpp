@@ -9,6 +9,7 @@
 // magnetometer reading only drops the magnetometer of that sample.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include "footnav/core/tracker/sample.hpp"
@@ -37,11 +38,49 @@ class SampleGate {
  public:
   explicit SampleGate(const SampleGateSettings& settings = {}) : settings_(settings) {}
   void reset();
-  /// Checks one sample, counting what is wrong with it in `faults`.
-  GatedSample check(const ImuSample& in, TrackerFaults* faults);
+  /// Checks one sample, counting what is wrong with it in `faults`. Inline: it runs on every
+  /// sample of every tracker, and a good sample takes one comparison per reading.
+  GatedSample check(const ImuSample& in, TrackerFaults* faults) {
+    GatedSample g;
+    g.sample = in;
+    g.first = !have_time_;
+    g.usable = true;
+    const double d = in.t_s - last_t_s_;
+    if (have_time_ && d > 0 && d <= double(settings_.max_dt_s)) {
+      g.dt_s = real(d);  // the regular case
+      if (g.dt_s > 0) last_dt_s_ = g.dt_s;
+    } else {
+      check_time(&g, faults);
+    }
+    const real fa = settings_.accel_limit_mps2, fg = settings_.gyro_limit_rad_s;
+    // |x| <= limit is false for NaN too: one comparison per axis finds every bad reading.
+    if (g.usable && within(in.accel_b, fa) && within(in.gyro_b, fg)) {
+      if (settings_.accel_full_scale_mps2 > 0 || settings_.gyro_full_scale_rad_s > 0) check_saturation(g.sample, faults);
+      last_accel_b_ = in.accel_b;
+      last_gyro_b_ = in.gyro_b;
+    } else {
+      hold_readings(&g, faults);
+    }
+    if (in.has_mag && !within(in.mag_b, settings_.mag_limit_uT)) drop_mag(&g, faults);
+    have_time_ = true;
+    last_t_s_ = g.sample.t_s;
+    const double t_out = g.sample.t_s + time_offset_s_;
+    g.sample.t_s = std::isfinite(t_out) && t_out >= last_out_t_s_ ? t_out : last_out_t_s_;
+    last_out_t_s_ = g.sample.t_s;
+    return g;
+  }
   const SampleGateSettings& settings() const { return settings_; }
 
  private:
+  static bool within(const Vec3& v, real limit) {
+    return std::fabs(v.x) <= limit && std::fabs(v.y) <= limit && std::fabs(v.z) <= limit;
+  }
+  // The rare paths, out of line.
+  void check_time(GatedSample* g, TrackerFaults* faults);
+  void check_saturation(const ImuSample& s, TrackerFaults* faults) const;
+  void hold_readings(GatedSample* g, TrackerFaults* faults);
+  void drop_mag(GatedSample* g, TrackerFaults* faults) const;
+
   SampleGateSettings settings_;
   bool have_time_ = false;
   double last_t_s_ = 0;       ///< s: input clock of the last sample
