@@ -16,8 +16,7 @@ CASES = [
     ("openshoe/Measurement_100521_44.txt", "paper"),
     ("pyshoe-vicon/2017-11-22-11-50-42.mat", "paper"),
     ("xio-gait-tracking/short_walk.csv", "paper-adaptive"),
-    ("xio-gait-tracking/short_walk.csv", "eskf"),
-]
+] + [("xio-gait-tracking/short_walk.csv", m) for m in footnav.methods() if m not in ("paper", "paper-adaptive")]
 
 
 def run_cli(footnav_bin, path, method, tmp_path):
@@ -60,9 +59,21 @@ def test_track_matches_cli(data_dir, footnav_bin, tmp_path, rel, method):
         assert s[key] == pytest.approx(doc[key], rel=0, abs=1e-9), key
     for key, value in doc["faults"].items():
         assert s["faults"][key] == value, key
+    # The summary is the document of `track --summary`, less what only a file has.
+    assert s == {k: v for k, v in doc.items() if k not in ("input", "smoother_bytes")}
+    assert s["method"] == method
     ends = np.array([[float(r["x_end_m"]), float(r["y_end_m"]), float(r["z_end_m"])] for r in step_rows])
     if len(ends):
         assert np.max(np.abs(res.steps["p_end_w"] - ends)) <= 0.5e-6 + 1e-9
+
+
+def test_methods_are_the_cli_methods(footnav_bin):
+    out = subprocess.run([footnav_bin, "track", "--list-methods"], check=True, capture_output=True,
+                         text=True, timeout=60).stdout
+    rows = [line.split("\t") for line in out.splitlines()]
+    assert footnav.methods() == [r[0] for r in rows] == footnav.METHODS
+    assert footnav.DEFAULT_METHOD == rows[0][0]
+    assert footnav.method_descriptions() == {r[0]: r[1] for r in rows}
 
 
 def test_read_matches_cli_sample_count(data_dir, footnav_bin, tmp_path):

@@ -58,6 +58,9 @@ std::string to_json_text(const ManifestResults& results) {
       }
     }
     rec["metrics"] = std::move(metrics);
+    nlohmann::ordered_json faults = nlohmann::ordered_json::object();
+    core::visit_faults(r.faults, [&faults](const char* name, uint32_t n) { faults[name] = n; });
+    rec["faults"] = std::move(faults);
     rec["error"] = r.ok() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.error);
     doc["recordings"].push_back(std::move(rec));
   }

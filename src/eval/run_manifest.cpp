@@ -33,7 +33,18 @@ RecordingResult evaluate_recording(const RecordingEntry& recording, const std::s
   }
   pipeline::TrackOptions options;
   options.method = method;
-  const pipeline::TrackResult tracked = pipeline::track(samples, options);
+  return result_of_tracked(recording, samples, pipeline::track(samples, options));
+}
+
+RecordingResult result_of_tracked(const RecordingEntry& recording, const std::vector<core::ImuSample>& samples,
+                                  const pipeline::TrackResult& tracked) {
+  RecordingResult out;
+  out.id = recording.id;
+  if (!tracked.error.empty()) {
+    out.error = tracked.error;
+    return out;
+  }
+  out.faults = tracked.summary.faults;
   Result<MetricList> metrics = evaluate_truths(recording, tracked.poses, tracked.steps);
   if (!metrics) {
     out.error = metrics.error;

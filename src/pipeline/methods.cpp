@@ -13,14 +13,26 @@ core::PaperTrackerSettings paper_settings(const TrackOptions& o) {
   return s;
 }
 
-class PaperMethod final : public MethodTracker {
+/// A core tracker behind the host's face: the contract's calls, forwarded.
+template <class Tracker>
+class CoreMethod : public MethodTracker {
  public:
-  explicit PaperMethod(const core::PaperTrackerSettings& s) : t_(s) {}
+  template <class Settings>
+  explicit CoreMethod(const Settings& s) : t_(s) {}
   core::TrackerOutput push(const core::ImuSample& s) override { return t_.push(s); }
   core::TrackerOutput finish() override { return t_.finish(); }
   const core::TrackerFaults& faults() const override { return t_.faults(); }
   const core::CommonDiagnostics& common_diagnostics() const override { return t_.diagnostics().common; }
   uint32_t steps() const override { return t_.steps(); }
+
+ protected:
+  Tracker t_;
+};
+
+/// The paper's chain adds its segment counts and its heading and gait diagnostics.
+class PaperMethod final : public CoreMethod<core::PaperTracker> {
+ public:
+  using CoreMethod::CoreMethod;
   void add_to_summary(Summary* s) const override {
     s->c1_segments = t_.gait_detector().c1_segments();
     s->c2_segments = t_.gait_detector().c2_segments();
@@ -35,23 +47,13 @@ class PaperMethod final : public MethodTracker {
     return true;
   }
   bool uses_magnetometer() const override { return t_.settings().use_magnetometer; }
-
- private:
-  core::PaperTracker t_;
 };
 
-class EskfMethod final : public MethodTracker {
+/// The ESKF adds its filter, for the smoother.
+class EskfMethod final : public CoreMethod<core::EskfTracker> {
  public:
-  explicit EskfMethod(const core::EskfTrackerSettings& s) : t_(s) {}
-  core::TrackerOutput push(const core::ImuSample& s) override { return t_.push(s); }
-  core::TrackerOutput finish() override { return t_.finish(); }
-  const core::TrackerFaults& faults() const override { return t_.faults(); }
-  const core::CommonDiagnostics& common_diagnostics() const override { return t_.diagnostics().common; }
-  uint32_t steps() const override { return t_.steps(); }
+  using CoreMethod::CoreMethod;
   const core::Eskf* filter() const override { return &t_.filter(); }
-
- private:
-  core::EskfTracker t_;
 };
 
 std::unique_ptr<MethodTracker> make_paper(const TrackOptions& o) {

@@ -63,16 +63,7 @@ ManifestReport run_manifest_report(const eval::Manifest& manifest, const std::st
       if (on_done) on_done();
       return res;
     }
-    eval::Result<eval::MetricList> metrics = eval::evaluate_truths(entry, tracked.poses, tracked.steps);
-    if (!metrics) {
-      res.error = metrics.error;
-    } else {
-      // The same first metrics as eval::evaluate_recording.
-      res.metrics = {{"samples", double(samples.size())},
-                     {"duration_s", samples.back().t_s - samples.front().t_s},
-                     {"steps", double(tracked.steps.size())}};
-      res.metrics.insert(res.metrics.end(), metrics.value.begin(), metrics.value.end());
-    }
+    res = eval::result_of_tracked(entry, samples, tracked);  // as footnav eval
     TopViewOptions small;
     small.width_px = 200;
     small.height_px = 150;

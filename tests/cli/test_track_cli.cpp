@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
@@ -88,3 +92,76 @@ TEST(TrackCli, HelpListsTheSubcommands) {
 }
 
 }  // namespace
+
+namespace {
+
+/// The names of `--method TEXT:{a,b,c}=default` in a subcommand's help, and the default.
+std::pair<std::vector<std::string>, std::string> method_option(const std::string& help) {
+  const std::string key = "--method TEXT:{";
+  const size_t at = help.find(key);
+  if (at == std::string::npos) return {};
+  const size_t close = help.find('}', at);
+  std::vector<std::string> names;
+  std::stringstream list(help.substr(at + key.size(), close - at - key.size()));
+  for (std::string n; std::getline(list, n, ',');) names.push_back(n);
+  const size_t end = help.find_first_of(" \n", close);
+  const std::string def = help.compare(close + 1, 1, "=") == 0 ? help.substr(close + 2, end - close - 2) : "";
+  return {names, def};
+}
+
+}  // namespace
+
+TEST(TrackCli, EverySubcommandOffersTheRegisteredMethodsWithOneDefault) {
+  const fs::path d = scratch_dir("methods");
+  const auto list = run_footnav("track --list-methods", d);
+  ASSERT_EQ(list.status, 0) << list.output;
+  std::vector<std::string> names;
+  std::stringstream lines(list.output);
+  for (std::string line; std::getline(lines, line);) {
+    const size_t tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << "expected name<TAB>description: " << line;
+    EXPECT_GT(line.size(), tab + 10) << "a one-line description: " << line;
+    names.push_back(line.substr(0, tab));
+  }
+  ASSERT_GE(names.size(), 4u);
+  for (const char* sub : {"track", "eval", "report", "bench"}) {
+    const auto help = run_footnav(std::string(sub) + " --help", d);
+    const auto [offered, def] = method_option(help.output);
+    EXPECT_EQ(offered, names) << sub;
+    EXPECT_EQ(def, names.front()) << sub << ": the default is the registry's first method";
+  }
+  // A stream runs the causal methods: the same list less the offline ones, the same default.
+  const auto [streamed, def] = method_option(run_footnav("stream --help", d).output);
+  EXPECT_EQ(def, names.front());
+  ASSERT_FALSE(streamed.empty());
+  EXPECT_LT(streamed.size(), names.size());
+  size_t k = 0;
+  for (const std::string& n : names)
+    if (k < streamed.size() && streamed[k] == n) ++k;
+  EXPECT_EQ(k, streamed.size()) << "stream's methods are the registry's, in its order";
+}
+
+TEST(TrackCli, EverySummaryCarriesEveryFaultCounterForEveryMethod) {
+  const fs::path d = scratch_dir("faults");
+  const std::string rec = (d / "rec.csv").string();
+  ASSERT_EQ(run_footnav("simulate --scenario paper-1 --seed 2 -o " + rec + " -q", d).status, 0);
+  const auto list = run_footnav("track --list-methods", d);
+  std::stringstream lines(list.output);
+  std::vector<std::string> keys;
+  int methods = 0;
+  for (std::string line; std::getline(lines, line); ++methods) {
+    const std::string method = line.substr(0, line.find('\t'));
+    const fs::path summary = d / (method + ".json");
+    const auto r = run_footnav("track " + rec + " --method " + method + " --summary " + summary.string() + " -q", d);
+    ASSERT_EQ(r.status, 0) << method << ": " << r.output;
+    std::ifstream in(summary);
+    const auto s = nlohmann::json::parse(in);
+    EXPECT_EQ(s["method"], method);
+    std::vector<std::string> these;
+    for (const auto& [k, v] : s["faults"].items()) these.push_back(k);
+    EXPECT_GE(these.size(), 10u) << method;
+    if (keys.empty()) keys = these;
+    EXPECT_EQ(these, keys) << method << ": the same fault keys as " << list.output.substr(0, list.output.find('\t'));
+  }
+  EXPECT_GE(methods, 4);
+}

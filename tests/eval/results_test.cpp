@@ -19,6 +19,8 @@ ManifestResults sample_results() {
   r.recordings.push_back({"b", {{"samples", 300}, {"return_error_2d_m", 1.5}, {"armse_2d_m", NAN}}, ""});
   r.recordings.push_back({"c", {}, "c.csv:3: expected a number"});
   r.recordings.push_back({"d", {{"samples", 200}, {"return_error_2d_m", 2.5}}, ""});
+  r.recordings[3].faults.gaps = 2;
+  r.recordings[3].faults.rejected_updates = 1;
   return r;
 }
 
@@ -33,6 +35,14 @@ TEST(Results, JsonShape) {
   EXPECT_TRUE(doc["recordings"][1]["metrics"]["armse_2d_m"].is_null());  // NaN -> null
   EXPECT_EQ(doc["recordings"][2]["error"], "c.csv:3: expected a number");
   EXPECT_TRUE(doc["recordings"][2]["metrics"].is_object());
+  // Every fault counter, for every recording and method alike.
+  for (const auto& rec : doc["recordings"]) {
+    EXPECT_EQ(rec["faults"].size(), 10u);
+    for (const char* k : {"nonfinite_samples", "gaps", "attitude_resets", "rejected_updates"})
+      EXPECT_TRUE(rec["faults"].contains(k)) << k;
+  }
+  EXPECT_EQ(doc["recordings"][3]["faults"]["gaps"], 2);
+  EXPECT_EQ(doc["recordings"][3]["faults"]["rejected_updates"], 1);
   EXPECT_FALSE(sample_results().all_ok());
 }
 

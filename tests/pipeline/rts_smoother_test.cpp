@@ -304,12 +304,16 @@ double rotation_angle(const Quat& a, const Quat& b) {
   return 2 * std::atan2(s, std::fabs(d.w));
 }
 
-TEST(RtsSmoother, EqualsTheBatchLeastSquaresSolution) {
+/// The 30-sample run of drive(), recorded and pushed into a smoother.
+class RtsSmootherRun : public ::testing::Test {
+ protected:
+  void SetUp() override { drive(&run, &smoother, 30); }
   const core::EskfSettings settings;
-  RecordedRun run(settings);
+  RecordedRun run{settings};
   RtsSmoother smoother;
-  drive(&run, &smoother, 30);
-  ASSERT_FALSE(HasFatalFailure());
+};
+
+TEST_F(RtsSmootherRun, EqualsTheBatchLeastSquaresSolution) {
   const std::vector<Sample>& x = run.samples();
   ASSERT_EQ(x.size(), 30u);
   ASSERT_EQ(smoother.size(), x.size());
@@ -369,12 +373,7 @@ TEST(RtsSmoother, EqualsTheBatchLeastSquaresSolution) {
               worst_p, worst_v, worst_theta, e_p, e_v, e_theta);
 }
 
-TEST(RtsSmoother, LastSmoothedStateIsTheFilteredOne) {
-  const core::EskfSettings settings;
-  RecordedRun run(settings);
-  RtsSmoother smoother;
-  drive(&run, &smoother, 30);
-  ASSERT_FALSE(HasFatalFailure());
+TEST_F(RtsSmootherRun, LastSmoothedStateIsTheFilteredOne) {
   const std::vector<SmoothedState> sm = smoother.smooth();
   ASSERT_EQ(sm.size(), 30u);
   const core::Eskf& f = run.filter();

@@ -1,11 +1,13 @@
 // The outcome of a manifest evaluation and its two presentations: the JSON document
-// {"method", "recordings": [{"id", "metrics": {NAME: VALUE}, "error": null | "..."}]} and a
+// {"method", "recordings": [{"id", "metrics": {NAME: VALUE}, "faults": {NAME: COUNT},
+// "error": null | "..."}]} (every fault counter, the same keys for every method) and a
 // text table (a row per recording, a column per metric, a last row of medians).
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "footnav/core/tracker/tracker_output.hpp"
 #include "footnav/eval/metrics.hpp"
 
 namespace footnav::eval {
@@ -14,6 +16,7 @@ struct RecordingResult {
   std::string id;
   MetricList metrics;  ///< empty when the recording failed
   std::string error;   ///< empty when it ran
+  core::TrackerFaults faults;  ///< what the tracker counted
   bool ok() const { return error.empty(); }
 };
 

@@ -7,13 +7,20 @@
 #include <functional>
 #include <string>
 
+#include <vector>
+
 #include "footnav/eval/manifest.hpp"
+#include "footnav/pipeline/track.hpp"
 #include "footnav/eval/results.hpp"
 
 namespace footnav::eval {
 
 /// Evaluates one recording: read, track with `method`, metrics (plus samples, duration_s, steps).
 RecordingResult evaluate_recording(const RecordingEntry& recording, const std::string& method);
+
+/// The result of a recording already tracked: its metrics against the truth and the faults.
+RecordingResult result_of_tracked(const RecordingEntry& recording, const std::vector<core::ImuSample>& samples,
+                                  const pipeline::TrackResult& tracked);
 
 /// Runs `evaluate` on every recording with up to `jobs` threads (0: hardware concurrency).
 /// `evaluate` must be safe to call from several threads at once.
