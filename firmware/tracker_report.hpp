@@ -9,15 +9,13 @@
 #include <cstdint>
 
 #include "board.hpp"
+#include "walk_loop.hpp"
 #include "walk_record.hpp"
 
 namespace footnav::fw {
 
 /// The "step" line of a step that became final.
-template <class Output>
-void report_step(const Output& out) {
-  if (!out.step_ended) return;
-  const core::StepEvent& e = out.step;
+inline void report_step(const core::StepEvent& e) {
   Line().text("step ").integer(e.index).text(" ").fixed(e.t_end_s, 6).text(" ")
       .fixed(e.p_end_w.x, 6).text(" ").fixed(e.p_end_w.y, 6).text(" ").fixed(e.p_end_w.z, 6)
       .text(" ").fixed(e.heading_rad, 6).text(" ").integer(e.height_class).send();
@@ -29,18 +27,18 @@ void run_walk(const char* name, Tracker& tracker, const RawRecord* records, uint
   Line().text("begin ").text(name).send();
   uint64_t ticks_total = 0;
   uint32_t ticks_max = 0;
-  core::Pose last;
-  for (uint32_t i = 0; i < n; ++i) {
-    const core::ImuSample s = decode_record(records[i], config);
-    const uint32_t t0 = cycle_counter_now();
-    const auto out = tracker.push(s);
-    const uint32_t dt = ticks_between(t0, cycle_counter_now());
-    ticks_total += dt;
-    if (dt > ticks_max) ticks_max = dt;
-    last = out.pose;
-    report_step(out);
-  }
-  report_step(tracker.finish());  // the last step, if it waited for its stance to end
+  const core::Pose last = walk_loop(
+      tracker, n,
+      [&](uint32_t i) {
+        const core::ImuSample s = decode_record(records[i], config);
+        const uint32_t t0 = cycle_counter_now();
+        const auto out = tracker.push(s);
+        const uint32_t dt = ticks_between(t0, cycle_counter_now());
+        ticks_total += dt;
+        if (dt > ticks_max) ticks_max = dt;
+        return out;
+      },
+      report_step);
   const core::Euler att = last.q_b_to_w.to_euler();
   Line().text("final ").fixed(last.t_s, 6).text(" ").fixed(last.p_w.x, 6).text(" ")
       .fixed(last.p_w.y, 6).text(" ").fixed(last.p_w.z, 6).text(" ").fixed(att.yaw, 6).text(" ")

@@ -12,7 +12,13 @@
 #endif
 
 namespace {
+footnav::core::PaperTrackerSettings adaptive_settings() {
+  footnav::core::PaperTrackerSettings s;
+  s.adaptive_stance = true;  // method "paper-adaptive"
+  return s;
+}
 footnav::core::PaperTracker paper;
+footnav::core::PaperTracker paper_adaptive(adaptive_settings());
 #if defined(FOOTNAV_FW_HAVE_ESKF)
 footnav::core::EskfTracker eskf;
 #endif
@@ -25,6 +31,7 @@ int main() {
   Line().text("footnav-fw walk samples=").integer(kWalkSamples).text(" real_bytes=")
       .integer(sizeof(footnav::core::real)).text(" instr_per_1024_ticks=").integer(ipt).send();
   run_walk("paper", paper, kWalk, kWalkSamples, kWalkConfig, ipt);
+  run_walk("paper-adaptive", paper_adaptive, kWalk, kWalkSamples, kWalkConfig, ipt);
 #if defined(FOOTNAV_FW_HAVE_ESKF)
   run_walk("eskf", eskf, kWalk, kWalkSamples, kWalkConfig, ipt);
 #endif

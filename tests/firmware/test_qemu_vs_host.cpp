@@ -19,6 +19,7 @@
 
 #include "footnav/core/math/conventions.hpp"
 #include "footnav/core/paper/paper_tracker.hpp"
+#include "walk_loop.hpp"
 #include "walk_record.hpp"
 #include "walk_table.inc"
 #if defined(FOOTNAV_FW_HAVE_ESKF)
@@ -39,23 +40,17 @@ struct WalkRun {
   long instr_per_sample = -1, instr_max = -1;
 };
 
-template <class Output>
-void add_step(const Output& out, WalkRun* r) {
-  if (!out.step_ended) return;
-  const auto& e = out.step;
+void add_step(const footnav::core::StepEvent& e, WalkRun* r) {
   r->steps.push_back({int(e.index), e.t_end_s, e.p_end_w.x, e.p_end_w.y, e.p_end_w.z, e.heading_rad, e.height_class});
 }
 
 template <class Tracker>
 WalkRun run_host(Tracker& tracker) {
   WalkRun r;
-  footnav::core::Pose last;
-  for (uint32_t i = 0; i < kWalkSamples; ++i) {
-    const auto out = tracker.push(footnav::fw::decode_record(kWalk[i], kWalkConfig));
-    last = out.pose;
-    add_step(out, &r);
-  }
-  add_step(tracker.finish(), &r);  // as the firmware loop does at the end of its walk
+  // The firmware's own loop, on the host in double.
+  const footnav::core::Pose last = footnav::fw::walk_loop(
+      tracker, kWalkSamples, [&](uint32_t i) { return tracker.push(footnav::fw::decode_record(kWalk[i], kWalkConfig)); },
+      [&r](const footnav::core::StepEvent& e) { add_step(e, &r); });
   r.final_t = last.t_s;
   r.final_x = last.p_w.x;
   r.final_y = last.p_w.y;
@@ -175,6 +170,10 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
   ASSERT_NE(text.find("real_bytes=4"), std::string::npos) << "the image runs the float core:\n" << text;
   ASSERT_NE(text.find("\nend"), std::string::npos) << "the image ran to the end:\n" << text;
   compare(host, parse(text, "paper"), "paper");
+  footnav::core::PaperTrackerSettings adaptive;
+  adaptive.adaptive_stance = true;  // method "paper-adaptive", as the image builds it
+  footnav::core::PaperTracker paper_adaptive(adaptive);
+  compare(run_host(paper_adaptive), parse(text, "paper-adaptive"), "paper-adaptive");
 #if defined(FOOTNAV_FW_HAVE_ESKF)
   footnav::core::EskfTracker eskf;
   const WalkRun host_eskf = run_host(eskf);

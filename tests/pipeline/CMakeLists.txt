@@ -5,3 +5,4 @@ footnav_add_test(footnav_pipeline_tests
   contract_test.cpp
 )
 target_link_libraries(footnav_pipeline_tests PRIVATE footnav::pipeline footnav::sim footnav::eval)
+target_include_directories(footnav_pipeline_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware)  # walk_loop.hpp

@@ -1,6 +1,7 @@
 // One contract, one answer: for every registered method, the batch call, the stream (what
-// `footnav track` and `footnav stream` run) and the bare core loop of the firmware (push, then
-// finish at the end of the input) give the same steps, on a simulated walk and a real one.
+// `footnav track` and `footnav stream` run) and the firmware's loop built for the host (push,
+// then finish at the end of the input) give the same steps, on a simulated walk and a real one.
+// The float build of that loop on the Cortex-M3 is held to the host's in tests/firmware.
 // Python's batch and streaming calls are held to the same in python/tests/test_stream.py.
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include "footnav/pipeline/track.hpp"
 #include "footnav/sim/simulate.hpp"
 #include "test_paths.hpp"
+#include "walk_loop.hpp"
 
 namespace footnav::pipeline {
 namespace {
@@ -25,16 +27,12 @@ class StepSink : public TrackSink {
   void step(const core::StepEvent& s) override { steps.push_back(s); }
 };
 
-/// The firmware's loop (firmware/tracker_report.hpp) on the host: the core tracker alone.
+/// The firmware's own loop (firmware/walk_loop.hpp), built for the host: the core tracker alone.
 std::vector<core::StepEvent> core_loop(const MethodInfo& m, const std::vector<core::ImuSample>& samples) {
   const auto tracker = m.make(TrackOptions{});
   std::vector<core::StepEvent> steps;
-  for (const core::ImuSample& s : samples) {
-    const core::TrackerOutput out = tracker->push(s);
-    if (out.step_ended) steps.push_back(out.step);
-  }
-  const core::TrackerOutput last = tracker->finish();
-  if (last.step_ended) steps.push_back(last.step);
+  fw::walk_loop(*tracker, uint32_t(samples.size()), [&](uint32_t i) { return tracker->push(samples[i]); },
+                [&steps](const core::StepEvent& e) { steps.push_back(e); });
   return steps;
 }
 
