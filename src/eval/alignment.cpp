@@ -1,5 +1,6 @@
 #include "footnav/eval/alignment.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace footnav::eval {
@@ -48,15 +49,23 @@ std::vector<core::Vec3> pyshoe_heading_alignment(const std::vector<core::Vec3>& 
                                                  double min_distance_m) {
   std::vector<core::Vec3> out(estimate);
   const std::size_t n = estimate.size() < truth.size() ? estimate.size() : truth.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const core::Vec3& e = estimate[k];
-    if (!e.is_finite() || std::hypot(e.x, e.y) < min_distance_m) continue;
-    const core::Vec3& g = truth[k];
-    if (!g.is_finite()) continue;
-    const double yaw = std::atan2(g.y, g.x) - std::atan2(e.y, e.x);
-    for (core::Vec3& p : out) p = rotate_z(p, yaw);
-    return out;
+  if (n < 2) return out;
+  // pyshoe's align_plots: d_j = |est_{j+1} - est_0| (its cumsum of diffs), ind = the first j with
+  // d_j >= min_distance_m, else sample 300 ("an arbitrary point ... this isn't a good
+  // trajectory"); the estimate turns so that its direction to est_ind is the truth's to truth_ind.
+  std::size_t ind = n;
+  for (std::size_t j = 0; j + 1 < n; ++j) {
+    const core::Vec3 d = estimate[j + 1] - estimate[0];
+    if (std::hypot(d.x, d.y) >= min_distance_m) {
+      ind = j;
+      break;
+    }
   }
+  if (ind == n) ind = std::min<std::size_t>(kPyshoeFallbackSample, n - 1);
+  const core::Vec3 e = estimate[ind] - estimate[0], g = truth[ind] - truth[0];
+  if (!e.is_finite() || !g.is_finite() || (e.x == 0 && e.y == 0) || (g.x == 0 && g.y == 0)) return out;
+  const double yaw = std::atan2(g.y, g.x) - std::atan2(e.y, e.x);
+  for (core::Vec3& p : out) p = rotate_z(p, yaw);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "footnav/eval/evaluate.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "footnav/eval/stance.hpp"
 #include "footnav/eval/trajectory.hpp"
@@ -9,6 +10,8 @@
 namespace footnav::eval {
 
 namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 void append(MetricList* out, const MetricList& more) {
   for (const auto& kv : more) {
@@ -44,9 +47,15 @@ Result<MetricList> evaluate_truths(const RecordingEntry& recording,
                                                     truth.rate_hz);
       if (!ref) return R::failure(ref.error);
       Trajectory est = from_poses(poses);
+      const double t0_s = est.empty() ? 0 : est.t_s.front();
       shift_times_to_zero(&est);
       shift_times_to_zero(&ref.value);
       append(&out, to_metric_list(mocap_metrics(est, ref.value)));
+      // The truth where the foot stood at the estimate's stances: stride k from stance k to k + 1.
+      std::vector<double> stance_t{0.0};
+      for (const core::StepEvent& s : steps)
+        stance_t.push_back(s.p_end_sample < poses.size() ? poses[s.p_end_sample].t_s - t0_s : kNan);
+      append(&out, {{"stride_length_ratio", stride_length_ratio(stances, interpolate_at(ref.value, stance_t))}});
     } else if (truth.kind == "footprints") {
       Result<Footprints> gcp = read_footprints_mat(truth.path);
       if (!gcp) return R::failure(gcp.error);

@@ -86,12 +86,49 @@ MetricList to_metric_list(const MocapMetrics& m) {
   return {{"armse_2d_m", m.armse_2d_m}, {"ate_2d_m", m.ate_2d_m}, {"ate_3d_m", m.ate_3d_m}};
 }
 
+double stride_length_ratio(const std::vector<core::Vec3>& est, const std::vector<core::Vec3>& truth,
+                           double min_true_m) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k + 1 < est.size() && k + 1 < truth.size(); ++k) {
+    if (!est[k].is_finite() || !est[k + 1].is_finite() || !truth[k].is_finite() || !truth[k + 1].is_finite())
+      continue;
+    const core::Vec3 e = est[k + 1] - est[k], t = truth[k + 1] - truth[k];
+    const double true_m = std::hypot(t.x, t.y);
+    if (!(true_m >= min_true_m)) continue;
+    sum += std::hypot(e.x, e.y) / true_m;
+    ++n;
+  }
+  return n > 0 ? sum / double(n) : kNan;
+}
+
 FootprintMetrics footprint_metrics(const std::vector<core::Vec3>& stances, const Footprints& gcp) {
   FootprintMetrics m;
   m.strides_detected = stances.empty() ? 0 : uint32_t(stances.size() - 1);
   m.strides_true = gcp.strides_true;
   m.footprint_rmse_m = kNan;
+  m.stride_length_ratio = kNan;
   if (m.strides_detected != m.strides_true) return m;
+  // Stride lengths: each pair of consecutive footprints against the stances of their stride
+  // numbers (footprints may be a stride or more apart).
+  {
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + 1 < gcp.stride_numbers.size() && i + 1 < gcp.x_m.size() && i + 1 < gcp.y_m.size(); ++i) {
+      const uint32_t k = gcp.stride_numbers[i];
+      const uint32_t k2 = gcp.stride_numbers[i + 1];
+      if (k2 <= k || k2 >= stances.size()) continue;
+      const double sy = gcp.negate_y ? -1 : 1;
+      const std::vector<core::Vec3> e{stances[k], stances[k2]};
+      const std::vector<core::Vec3> f{{gcp.x_m[i], sy * gcp.y_m[i], 0}, {gcp.x_m[i + 1], sy * gcp.y_m[i + 1], 0}};
+      const double r = stride_length_ratio(e, f);
+      if (r == r) {
+        sum += r;
+        ++n;
+      }
+    }
+    m.stride_length_ratio = n > 0 ? sum / double(n) : kNan;
+  }
   std::vector<core::Vec3> est, floor;
   const std::size_t n = gcp.stride_numbers.size();
   for (std::size_t i = 0; i < n && i < gcp.x_m.size() && i < gcp.y_m.size(); ++i) {
@@ -107,6 +144,7 @@ FootprintMetrics footprint_metrics(const std::vector<core::Vec3>& stances, const
 
 MetricList to_metric_list(const FootprintMetrics& m) {
   return {{"footprint_rmse_m", m.footprint_rmse_m},
+          {"stride_length_ratio", m.stride_length_ratio},
           {"strides_detected", double(m.strides_detected)},
           {"strides_true", double(m.strides_true)}};
 }

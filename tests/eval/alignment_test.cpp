@@ -47,25 +47,33 @@ TEST(FitYawTranslation, IgnoresNonFinitePairsAndHandlesEmpty) {
   EXPECT_EQ(none.yaw_rad, 0.0);
 }
 
-TEST(PyshoeHeadingAlignment, UsesTheFirstSampleBeyondTheDistance) {
-  // The estimate walks east, the truth north: samples at 0.5 m do not count, the one at 0.9 m
-  // does, and the estimate is turned by +90 deg.
+TEST(PyshoeHeadingAlignment, UsesTheSampleBeforeTheFirstBeyondTheDistance) {
+  // pyshoe's index: the first j whose next sample is 0.8 m out (here sample 2 at 0.9 m), so
+  // sample j = 1. The estimate walks east, the truth's sample 1 is north: +90 deg.
   const std::vector<Vec3> est{{0, 0, 0}, {0.5, 0, 0}, {0.9, 0, 0}, {2, 0, 0}};
-  const std::vector<Vec3> gt{{0, 0, 0}, {0.5, 0.5, 0}, {0, 0.9, 0}, {0, 2, 0}};
+  const std::vector<Vec3> gt{{0, 0, 0}, {0, 0.5, 0}, {0.6, 0.6, 0}, {1.5, 1.5, 0}};
   const std::vector<Vec3> out = pyshoe_heading_alignment(est, gt, 0.8);
   ASSERT_EQ(out.size(), est.size());
   EXPECT_NEAR(out[3].x, 0.0, 1e-12);
   EXPECT_NEAR(out[3].y, 2.0, 1e-12);
-  // Sample 1 of the truth points north-east: had it been used the answer would differ.
-  EXPECT_NEAR(out[1].y, 0.5, 1e-12);
 }
 
-TEST(PyshoeHeadingAlignment, NoSampleFarEnoughLeavesTheEstimate) {
-  const std::vector<Vec3> est{{0, 0, 0}, {0.1, 0.2, 0}};
-  const std::vector<Vec3> gt{{0, 0, 0}, {-0.1, 0.2, 0}};
+TEST(PyshoeHeadingAlignment, AnEstimateThatNeverGetsFarAlignsOnSample300) {
+  // A foot moving where it stands: never 0.8 m out. pyshoe aligns on sample 300 then.
+  std::vector<Vec3> est(400), gt(400);
+  for (size_t k = 0; k < est.size(); ++k) {
+    const double r = 0.001 * double(k);
+    est[k] = {r, 0, 0};             // east
+    gt[k] = {0, k == 300 ? r : 0, 0};  // the truth's sample 300 is north
+  }
   const std::vector<Vec3> out = pyshoe_heading_alignment(est, gt, 0.8);
-  EXPECT_EQ(out[1].x, 0.1);
-  EXPECT_EQ(out[1].y, 0.2);
+  EXPECT_NEAR(out[399].x, 0.0, 1e-12);
+  EXPECT_NEAR(out[399].y, 0.399, 1e-12);
+  // A shorter walk falls back to its last sample.
+  const std::vector<Vec3> e2{{0, 0, 0}, {0.1, 0.2, 0}}, g2{{0, 0, 0}, {-0.1, 0.2, 0}};
+  const std::vector<Vec3> o2 = pyshoe_heading_alignment(e2, g2, 0.8);
+  EXPECT_NEAR(o2[1].x, -0.1, 1e-12);
+  EXPECT_NEAR(o2[1].y, 0.2, 1e-12);
 }
 
 }  // namespace

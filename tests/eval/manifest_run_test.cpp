@@ -23,8 +23,9 @@ TEST(ManifestRun, EveryRealRecordingRuns) {
     EXPECT_TRUE(rec.ok()) << rec.id << ": " << rec.error;
     EXPECT_FALSE(rec.metrics.empty()) << rec.id;
     for (const auto& [name, v] : rec.metrics) {
-      // footprint_rmse_m is defined only when the stride count matches.
-      if (name == "footprint_rmse_m" && std::isnan(v)) continue;
+      // footprint_rmse_m is defined only when the stride count matches; stride_length_ratio also
+      // needs a true stride over 0.2 m (none in a crawl).
+      if ((name == "footprint_rmse_m" || name == "stride_length_ratio") && std::isnan(v)) continue;
       EXPECT_TRUE(std::isfinite(v)) << rec.id << " " << name;
     }
   }

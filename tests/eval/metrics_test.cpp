@@ -161,3 +161,34 @@ TEST(HeightDirection, SignOfTheChange) {
 
 }  // namespace
 }  // namespace footnav::eval
+
+namespace footnav::eval {
+namespace {
+
+TEST(StrideLengthRatio, MeanOfEstimatedOverTrueStrides) {
+  // True strides 1.0 and 2.0 m; estimated 0.9 and 2.2 m: ratios 0.9 and 1.1, mean 1.0.
+  const std::vector<core::Vec3> truth{{0, 0, 0}, {1, 0, 0}, {1, 2, 0}};
+  const std::vector<core::Vec3> est{{0, 0, 0}, {0, 0.9, 0}, {2.2, 0.9, 5}};  // heading and z do not count
+  EXPECT_NEAR(stride_length_ratio(est, truth), 1.0, 1e-12);
+  // A turn on the spot (a true stride under 0.2 m) and a non-finite end are left out.
+  const std::vector<core::Vec3> t2{{0, 0, 0}, {1, 0, 0}, {1.05, 0, 0}, {2.05, 0, 0}};
+  const std::vector<core::Vec3> e2{{0, 0, 0}, {0.97, 0, 0}, {1.5, 0, 0}, {2.47, 0, 0}};
+  EXPECT_NEAR(stride_length_ratio(e2, t2), 0.97, 1e-12);
+  EXPECT_TRUE(std::isnan(stride_length_ratio({{0, 0, 0}}, {{0, 0, 0}})));
+}
+
+TEST(StrideLengthRatio, FootprintsAStrideOrMoreApart) {
+  Footprints gcp;
+  gcp.x_m = {0, 2, 6};
+  gcp.y_m = {0, 0, 0};
+  gcp.stride_numbers = {0, 1, 3};  // the second pair spans two strides
+  gcp.strides_true = 3;
+  const std::vector<core::Vec3> stances{{0, 0, 0}, {1.8, 0, 0}, {3.8, 0, 0}, {5.4, 0, 0}};
+  const FootprintMetrics m = footprint_metrics(stances, gcp);
+  EXPECT_NEAR(m.stride_length_ratio, (1.8 / 2 + 3.6 / 4) / 2, 1e-12);
+  gcp.strides_true = 4;  // a miscount: no stride comparison
+  EXPECT_TRUE(std::isnan(footprint_metrics(stances, gcp).stride_length_ratio));
+}
+
+}  // namespace
+}  // namespace footnav::eval

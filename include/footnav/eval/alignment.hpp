@@ -8,6 +8,7 @@
 //   its published Vicon error.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "footnav/core/math/vec3.hpp"
@@ -28,10 +29,12 @@ struct YawTranslation {
 YawTranslation fit_yaw_translation(const std::vector<core::Vec3>& src,
                                    const std::vector<core::Vec3>& dst);
 
-/// Rotates a copy of `estimate` (already with origin at its first sample) about z so that the
-/// direction to its first sample at least `min_distance_m` horizontally from the start matches
-/// the truth's direction to the sample of the same index. Without such a sample the estimate is
-/// returned unrotated.
+/// pyshoe's `align_plots`, exactly: rotates a copy of `estimate` (origin at its first sample)
+/// about z so that its direction to sample `ind` matches the truth's direction to the same
+/// sample, where `ind` is the sample before the first one at least `min_distance_m` from the
+/// start (horizontally), or kPyshoeFallbackSample (clamped to the walk) when the estimate never
+/// gets that far. Unrotated when either direction is undefined.
+inline constexpr std::size_t kPyshoeFallbackSample = 300;
 std::vector<core::Vec3> pyshoe_heading_alignment(const std::vector<core::Vec3>& estimate,
                                                  const std::vector<core::Vec3>& truth,
                                                  double min_distance_m = 0.8);

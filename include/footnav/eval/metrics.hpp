@@ -54,6 +54,12 @@ struct MocapMetrics {
 MocapMetrics mocap_metrics(const Trajectory& estimate, const Trajectory& truth);
 MetricList to_metric_list(const MocapMetrics& m);
 
+/// The mean over strides of |estimated stride| / |true stride| (horizontal), stride k going from
+/// stance k to stance k + 1 in both lists; strides whose true length is under min_true_m (a turn
+/// on the spot, a shuffle) or with a non-finite end are left out. NaN if none is left.
+double stride_length_ratio(const std::vector<core::Vec3>& estimate_stances,
+                           const std::vector<core::Vec3>& true_stances, double min_true_m = 0.2);
+
 /// Footprints measured on the floor (the microstrain-footprints sidecar .mat).
 ///
 /// Handedness: the source's own processing negates the GCP y axis, presumably because it
@@ -74,6 +80,7 @@ struct Footprints {
 /// equals strides_true.
 struct FootprintMetrics {
   double footprint_rmse_m = 0;
+  double stride_length_ratio = 0;  ///< between consecutive footprints; NaN unless the count is exact
   uint32_t strides_detected = 0;
   uint32_t strides_true = 0;
 };
