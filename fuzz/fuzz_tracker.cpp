@@ -86,8 +86,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   // The core tracker alone, sample by sample.
   const auto tracker = method->make(options);
-  const double max_dt_s = options.paper.gate.max_dt_s > options.eskf.gate.max_dt_s ? options.paper.gate.max_dt_s
-                                                                                 : options.eskf.gate.max_dt_s;
+  const double max_dt_s = method->settings == footnav::pipeline::SettingsKind::kPaper ? options.paper.gate.max_dt_s
+                                                                                     : options.eskf.gate.max_dt_s;
   uint64_t n = 0;
   for (const auto& s : samples) check(tracker->push(s), n++, max_dt_s);
   // Recovery: the input's own clock may be anywhere; continue it with a foot at rest.

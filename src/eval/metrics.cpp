@@ -109,26 +109,6 @@ FootprintMetrics footprint_metrics(const std::vector<core::Vec3>& stances, const
   m.footprint_rmse_m = kNan;
   m.stride_length_ratio = kNan;
   if (m.strides_detected != m.strides_true) return m;
-  // Stride lengths: each pair of consecutive footprints against the stances of their stride
-  // numbers (footprints may be a stride or more apart).
-  {
-    double sum = 0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i + 1 < gcp.stride_numbers.size() && i + 1 < gcp.x_m.size() && i + 1 < gcp.y_m.size(); ++i) {
-      const uint32_t k = gcp.stride_numbers[i];
-      const uint32_t k2 = gcp.stride_numbers[i + 1];
-      if (k2 <= k || k2 >= stances.size()) continue;
-      const double sy = gcp.negate_y ? -1 : 1;
-      const std::vector<core::Vec3> e{stances[k], stances[k2]};
-      const std::vector<core::Vec3> f{{gcp.x_m[i], sy * gcp.y_m[i], 0}, {gcp.x_m[i + 1], sy * gcp.y_m[i + 1], 0}};
-      const double r = stride_length_ratio(e, f);
-      if (r == r) {
-        sum += r;
-        ++n;
-      }
-    }
-    m.stride_length_ratio = n > 0 ? sum / double(n) : kNan;
-  }
   std::vector<core::Vec3> est, floor;
   const std::size_t n = gcp.stride_numbers.size();
   for (std::size_t i = 0; i < n && i < gcp.x_m.size() && i < gcp.y_m.size(); ++i) {
@@ -139,6 +119,8 @@ FootprintMetrics footprint_metrics(const std::vector<core::Vec3>& stances, const
   }
   if (est.empty()) return m;
   m.footprint_rmse_m = absolute_trajectory_error(est, floor).ate_2d_m;
+  // Consecutive footprints (a stride or more apart) against the stances of their strides.
+  m.stride_length_ratio = stride_length_ratio(est, floor);
   return m;
 }
 

@@ -87,7 +87,7 @@ ManifestResults run_manifest_with(
       try {
         results.recordings[i] = evaluate(entry);
       } catch (const std::exception& e) {  // e.g. out of memory: this recording fails, not the run
-        results.recordings[i] = RecordingResult{entry.id, {}, std::string("failed: ") + e.what()};
+        results.recordings[i] = RecordingResult{entry.id, {}, std::string("failed: ") + e.what(), {}};
       }
       if (results.recordings[i].id.empty()) results.recordings[i].id = entry.id;
     }

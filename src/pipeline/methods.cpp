@@ -37,16 +37,13 @@ class PaperMethod final : public CoreMethod<core::PaperTracker> {
     s->c1_segments = t_.gait_detector().c1_segments();
     s->c2_segments = t_.gait_detector().c2_segments();
   }
-  bool heading_diagnostics(float* gyro, float* compass, float* fused, float* accel_sq, float* gyro_sq) const override {
+  bool sample_diagnostics(const core::ImuSample& s, SampleDiagnostics* out) const override {
     const core::PaperTrackerDiagnostics& d = t_.diagnostics();
-    *gyro = float(d.gyro_heading_rad);
-    *compass = float(d.compass_heading_rad);
-    *fused = float(d.fused_heading_rad);
-    *accel_sq = float(d.gait.accel_sq_filtered);
-    *gyro_sq = float(d.gait.gyro_sq_filtered);
+    *out = {float(d.gyro_heading_rad),      float(d.compass_heading_rad),
+            float(d.fused_heading_rad),     float(d.gait.accel_sq_filtered),
+            float(d.gait.gyro_sq_filtered), t_.settings().use_magnetometer && s.has_mag && d.common.initialised};
     return true;
   }
-  bool uses_magnetometer() const override { return t_.settings().use_magnetometer; }
 };
 
 /// The ESKF adds its filter, for the smoother.

@@ -104,11 +104,7 @@ struct StreamTracker::Impl {
 
   void diagnostics(const core::ImuSample& s, uint64_t index) {
     SampleDiagnostics d;
-    if (!tracker->heading_diagnostics(&d.gyro_heading_rad, &d.compass_heading_rad, &d.fused_heading_rad,
-                                      &d.accel_sq_filtered, &d.gyro_sq_filtered))
-      return;
-    d.has_compass = tracker->uses_magnetometer() && s.has_mag && tracker->common_diagnostics().initialised;
-    sink->diagnostics(index, d);
+    if (tracker->sample_diagnostics(s, &d)) sink->diagnostics(index, d);
   }
 
   void take(const core::TrackerOutput& out) {

@@ -16,6 +16,7 @@ namespace footnav::pipeline {
 
 struct TrackOptions;
 struct Summary;
+struct SampleDiagnostics;
 
 /// The settings type a method is configured with (its `--set` keys, Python's settings).
 enum class SettingsKind { kPaper, kEskf };
@@ -33,14 +34,9 @@ class MethodTracker {
   virtual const core::Eskf* filter() const { return nullptr; }
   /// Method-specific summary figures (the paper's C1 / C2 segment counts).
   virtual void add_to_summary(Summary*) const {}
-  /// Heading and gait diagnostics of the last push, for plots: false when the method has none.
-  virtual bool heading_diagnostics(float* gyro_rad, float* compass_rad, float* fused_rad, float* accel_sq,
-                                   float* gyro_sq) const {
-    (void)gyro_rad, (void)compass_rad, (void)fused_rad, (void)accel_sq, (void)gyro_sq;
-    return false;
-  }
-  /// The magnetometer is used (its compass heading is meaningful).
-  virtual bool uses_magnetometer() const { return false; }
+  /// Heading and gait diagnostics of the last push (of `sample`), for plots: false when the
+  /// method has none.
+  virtual bool sample_diagnostics(const core::ImuSample& /*sample*/, SampleDiagnostics* /*d*/) const { return false; }
 };
 
 struct MethodInfo {

@@ -46,7 +46,6 @@ void EskfTracker::reset() {
   step_pending_ = false;
   pending_step_ = StepEvent{};
   last_pose_ = Pose{};
-  last_index_ = 0;
 }
 
 void EskfTracker::initialise() {
@@ -131,14 +130,8 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
   out.pose.t_s = s.t_s;
   out.pose.step = steps_;
   // A sample that is not integrated holds the pose (the detector needs an interval).
-  if (!g.first && g.dt_s <= 0) {
+  if (g.first ? !g.usable : !(g.dt_s > 0)) {
     last_pose_ = out.pose;
-    last_index_ = index;
-    return out;
-  }
-  if (g.first && !g.usable) {
-    last_pose_ = out.pose;
-    last_index_ = index;
     return out;
   }
   const real dt = g.first ? settings_.reference_dt_s : g.dt_s;  // the first sample only feeds the detector
@@ -165,7 +158,6 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
     if (!diag_.common.initialised) {
       out.pose.stance = stance;
       last_pose_ = out.pose;
-      last_index_ = index;
       return out;
     }
   }
@@ -175,7 +167,7 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
     out.step_ended = true;
     out.step = pending_step_;
     out.step.p_end_w = last_pose_.p_w;
-    out.step.p_end_sample = last_index_;
+    out.step.p_end_sample = index - 1;  // last_pose_'s sample
     step_pending_ = false;
   }
   const Vec3 p_before_w = last_pose_.p_w;
@@ -241,7 +233,6 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
   out.pose.stance = stance;
   out.pose.step = steps_;
   last_pose_ = out.pose;
-  last_index_ = index;
   return out;
 }
 
@@ -252,7 +243,7 @@ TrackerOutput EskfTracker::finish() {
     out.step_ended = true;
     out.step = pending_step_;
     out.step.p_end_w = last_pose_.p_w;
-    out.step.p_end_sample = last_index_;
+    out.step.p_end_sample = samples_ - 1;  // last_pose_'s sample
     step_pending_ = false;
   }
   return out;

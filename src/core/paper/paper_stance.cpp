@@ -7,7 +7,7 @@ void GaitStance::reset() {
   startup_.reset();
 }
 
-bool GaitStance::still_at_startup(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) {
+bool GaitStance::still_without_attitude(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) {
   return startup_.update(Vec3{0, 0, accel_b.norm()}, gyro_b, dt_s);
 }
 

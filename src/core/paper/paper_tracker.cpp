@@ -56,7 +56,7 @@ Quat PaperTracker::navigation_attitude() const {
 
 bool PaperTracker::initialise_from_stillness(const ImuSample& s, real dt_s) {
   // Stillness before the attitude is known, by the stance component's attitude-free test.
-  const bool still = stance_->still_at_startup(s.accel_b, s.gyro_b, dt_s);
+  const bool still = stance_->still_without_attitude(s.accel_b, s.gyro_b, dt_s);
   const bool mag_ok = settings_.use_magnetometer && s.has_mag && s.mag_b.is_finite();
   if (still) {
     init_accel_sum_ += s.accel_b;
@@ -207,7 +207,7 @@ void PaperTracker::recover_attitude(const GatedSample& g) {
   // attitude-free detector has no such tell (recovering would only cut a slow foot's swing).
   if (!(g.dt_s > 0) || !stance_->needs_attitude()) return;
   const ImuSample& s = g.sample;
-  const bool at_rest = stance_->still_at_startup(s.accel_b, s.gyro_b, g.dt_s);
+  const bool at_rest = stance_->still_without_attitude(s.accel_b, s.gyro_b, g.dt_s);
   norm_still_s_ = at_rest ? norm_still_s_ + g.dt_s : 0;
   if (norm_still_s_ < settings_.relevel_after_s || stance_->stance()) return;
   const Euler tilt = tilt_from_gravity(s.accel_b);

@@ -100,8 +100,7 @@ class EskfTracker {
   real inconsistent_s_ = 0;    ///< s of stance with the ZUPT finding the foot moving
   bool step_pending_ = false;  ///< a step waits for the end of its stance
   StepEvent pending_step_;
-  Pose last_pose_;
-  uint64_t last_index_ = 0;    ///< index of last_pose_
+  Pose last_pose_;             ///< the pose of sample samples_ - 1
 };
 
 }  // namespace footnav::core

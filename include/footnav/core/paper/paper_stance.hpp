@@ -23,9 +23,10 @@ struct SwingVerdict {
 class PaperStance {
  public:
   virtual void reset() = 0;
-  /// Before the attitude is known: is the foot still (the start-up average)? Detectors that
-  /// need the attitude go on answering it afterwards, attitude-free, to watch for its loss.
-  virtual bool still_at_startup(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) = 0;
+  /// Is the foot still, by a test that needs no attitude? Before the attitude is known it gates
+  /// the start-up average; afterwards, for detectors that need the attitude, it watches for
+  /// the attitude's loss.
+  virtual bool still_without_attitude(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) = 0;
   /// The attitude was (re)set: a statistic built on the old one starts again.
   virtual void restart() = 0;
   /// Stance at this sample. accel_w: specific force in the world frame; gyro_b: bias removed.
@@ -53,7 +54,7 @@ class GaitStance final : public PaperStance {
  public:
   explicit GaitStance(const GaitDetectorSettings& settings) : gait_(settings), startup_(settings) {}
   void reset() override;
-  bool still_at_startup(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) override;
+  bool still_without_attitude(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) override;
   bool update(const Vec3& accel_b, const Vec3& accel_w, const Vec3& gyro_b, real dt_s) override;
   void restart() override { gait_.reset(); }
   bool stance() const override { return gait_.stance(); }
@@ -93,7 +94,7 @@ class AdaptiveStance final : public PaperStance {
         min_step_length_m_(settings.min_step_length_m),
         lead_s_(settings.swing_lead ? settings.detector.window_s / 2 : 0) {}
   void reset() override;
-  bool still_at_startup(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) override {
+  bool still_without_attitude(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) override {
     return zv_.update(accel_b, gyro_b, dt_s);  // warm from the first sample
   }
   void restart() override {}  // attitude-free
