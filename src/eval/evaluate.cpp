@@ -56,6 +56,15 @@ Result<MetricList> evaluate_truths(const RecordingEntry& recording,
       for (const core::StepEvent& s : steps)
         stance_t.push_back(s.p_end_sample < poses.size() ? poses[s.p_end_sample].t_s - t0_s : kNan);
       append(&out, {{"stride_length_ratio", stride_length_ratio(stances, interpolate_at(ref.value, stance_t))}});
+      if (truth.source == "pyshoe-mat") {
+        Result<double> best = read_pyshoe_best_tuned_armse(recording.path);
+        if (!best) return R::failure(best.error);
+        const auto armse = std::find_if(out.begin(), out.end(),
+                                        [](const auto& kv) { return kv.first == "armse_2d_m"; });
+        append(&out, {{"pyshoe_best_armse_m", best.value},
+                      {"armse_over_pyshoe_best",
+                       armse == out.end() ? kNan : armse->second / best.value}});
+      }
     } else if (truth.kind == "footprints") {
       Result<Footprints> gcp = read_footprints_mat(truth.path);
       if (!gcp) return R::failure(gcp.error);

@@ -2,6 +2,7 @@
 
 #include <matio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -52,6 +53,8 @@ Result<Array> read_array(mat_t* mat, const std::string& file, const char* name) 
   switch (v->class_type) {
     case MAT_C_DOUBLE: copy_as_double<double>(v.get(), n, &a.data); break;
     case MAT_C_SINGLE: copy_as_double<float>(v.get(), n, &a.data); break;
+    case MAT_C_INT64: copy_as_double<int64_t>(v.get(), n, &a.data); break;
+    case MAT_C_UINT64: copy_as_double<uint64_t>(v.get(), n, &a.data); break;
     case MAT_C_INT32: copy_as_double<int32_t>(v.get(), n, &a.data); break;
     case MAT_C_UINT32: copy_as_double<uint32_t>(v.get(), n, &a.data); break;
     case MAT_C_INT16: copy_as_double<int16_t>(v.get(), n, &a.data); break;
@@ -118,6 +121,44 @@ Result<Trajectory> read_pyshoe_truth(const std::filesystem::path& mat_path) {
     t.p_w.push_back({gt.value.at(i, 0), -gt.value.at(i, 1), gt.value.at(i, 2)});  // mirror, see header
   }
   return R::success(std::move(t));
+}
+
+Result<double> read_pyshoe_best_tuned_armse(const std::filesystem::path& mat_path) {
+  using R = Result<double>;
+  const std::string file = mat_path.string();
+  auto mat = open_mat(mat_path);
+  if (!mat) return R::failure(mat.error);
+  if (!MatVar(Mat_VarReadInfo(mat.value.get(), "trial_error"))) return R::success(kNan);
+  auto e = read_array(mat.value.get(), file, "trial_error");
+  if (!e) return R::failure(e.error);
+  if (e.value.data.size() < 4) {
+    return R::failure(file + ": `trial_error` has " + std::to_string(e.value.data.size()) +
+                      " values, expected 5 (shoe, ared, amvd, mbgtd, vicon)");
+  }
+  return R::success(*std::min_element(e.value.data.begin(), e.value.data.begin() + 4));
+}
+
+Result<std::vector<uint8_t>> read_pyshoe_stance_labels(const std::filesystem::path& mat_path) {
+  using R = Result<std::vector<uint8_t>>;
+  const std::string file = mat_path.string();
+  auto mat = open_mat(mat_path);
+  if (!mat) return R::failure(mat.error);
+  auto errors = read_array(mat.value.get(), file, "trial_error");
+  if (!errors) return R::failure(errors.error);
+  if (errors.value.data.size() < 4) return R::failure(file + ": `trial_error` has fewer than 4 values");
+  const auto best = std::min_element(errors.value.data.begin(), errors.value.data.begin() + 4);
+  const char* names[4] = {"zv_shoe_opt", "zv_ared_opt", "zv_amvd_opt", "zv_mbgtd_opt"};
+  const char* name = names[best - errors.value.data.begin()];
+  auto zv = read_array(mat.value.get(), file, name);
+  if (!zv) return R::failure(zv.error);
+  std::vector<uint8_t> labels;
+  labels.reserve(zv.value.data.size());
+  for (double v : zv.value.data) {
+    if (v != 0 && v != 1)
+      return R::failure(file + ": `" + name + "` holds " + std::to_string(v) + ", expected 0 or 1");
+    labels.push_back(uint8_t(v));
+  }
+  return R::success(std::move(labels));
 }
 
 Result<Trajectory> read_mocap_csv(const std::filesystem::path& csv_path, const std::string& marker,

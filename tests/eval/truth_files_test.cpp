@@ -41,6 +41,31 @@ TEST(MocapCsv, MissingFileNamesIt) {
   EXPECT_NE(t.error.find("/nonexistent/mocap.csv"), std::string::npos);
 }
 
+TEST(TruthFiles, PyshoeReferenceFiguresAndLabels) {
+  if (!testing::have_data()) GTEST_SKIP() << "FOOTNAV_DATA has no manifest.json: set FOOTNAV_DATA";
+  const auto mat = testing::data_dir() / "pyshoe-vicon/2017-11-27-11-18-11.mat";
+  // trial_error = 0.136 0.229 0.229 3.357 0.634: the best of the first four is SHOE's.
+  const auto best = read_pyshoe_best_tuned_armse(mat);
+  ASSERT_TRUE(best.ok()) << best.error;
+  EXPECT_NEAR(best.value, 0.136, 0.0005);
+  const auto labels = read_pyshoe_stance_labels(mat);
+  ASSERT_TRUE(labels.ok()) << labels.error;
+  const auto truth = read_pyshoe_truth(mat);
+  ASSERT_EQ(labels.value.size(), truth.value.size());
+  size_t stance = 0;
+  for (uint8_t l : labels.value) stance += l;
+  // A run: about half the time on the ground.
+  EXPECT_GT(stance, labels.value.size() * 3 / 10);
+  EXPECT_LT(stance, labels.value.size() * 7 / 10);
+  // A file without the variables names what is missing.
+  const auto none = read_pyshoe_stance_labels(testing::data_dir() / "microstrain-footprints/SensorConnectData_17.mat");
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.error.find("trial_error"), std::string::npos) << none.error;
+  const auto no_error = read_pyshoe_best_tuned_armse(testing::data_dir() / "microstrain-footprints/SensorConnectData_17.mat");
+  ASSERT_TRUE(no_error.ok());
+  EXPECT_TRUE(std::isnan(no_error.value));
+}
+
 TEST(TruthFiles, RealFilesRead) {
   if (!testing::have_data()) GTEST_SKIP() << "FOOTNAV_DATA has no manifest.json: set FOOTNAV_DATA";
   const auto dir = testing::data_dir();

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <filesystem>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "footnav/eval/metrics.hpp"
 #include "footnav/eval/result.hpp"
@@ -18,6 +20,18 @@ namespace footnav::eval {
 /// 0.05, 0.42, 0.50 m against the negated and 0.91, 1.04, 0.99 m against the stored y (pyshoe's
 /// own `trial_error` is 0.03 m), and the tracker's handedness is confirmed on gaitmap's capture.
 Result<Trajectory> read_pyshoe_truth(const std::filesystem::path& mat_path);
+
+/// pyshoe's best ARMSE of the trial with a detector tuned on it: the smallest of the first four
+/// `trial_error` values (SHOE, ARED, AMVD, MBGTD at their per-trial optimal thresholds; the fifth
+/// uses the motion capture's own labels), in metres. NaN when the file carries no `trial_error`.
+Result<double> read_pyshoe_best_tuned_armse(const std::filesystem::path& mat_path);
+
+/// pyshoe's zero-velocity labels (one per `imu` row, 1 = the foot still) of the detector that
+/// gives the trial's best ARMSE at its threshold tuned on the motion capture (`zv_shoe_opt`,
+/// `zv_ared_opt`, `zv_amvd_opt` or `zv_mbgtd_opt`, the smallest of the first four `trial_error`
+/// values): the stance a learned detector is trained to find. (`zv_vicon_opt`, thresholded on the
+/// capture's own speed, gives ARMSE up to 1.1 m: not a target.)
+Result<std::vector<uint8_t>> read_pyshoe_stance_labels(const std::filesystem::path& mat_path);
 
 /// gaitmap's motion capture CSV: two header rows (`marker` names repeated over x, y, z, then the
 /// axes), an index column, then marker triples. Row i is at t = i / rate_hz (the capture starts
