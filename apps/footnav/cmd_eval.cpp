@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,7 @@ struct EvalArgs {
   std::string method;
   bool smooth = false;
   std::vector<std::string> compare;  ///< methods shown side by side
+  std::vector<std::string> sets;     ///< --set NAME=VALUE, for every method run
   std::string json;
   std::string html;
   unsigned jobs = 0;
@@ -125,11 +128,30 @@ std::string format_comparison(const std::vector<eval::ManifestResults>& runs) {
   return out;
 }
 
+/// The tracking options of `method` with the --set values, or nullopt (the error printed).
+std::optional<pipeline::TrackOptions> options_of(const std::string& method, const EvalArgs& a) {
+  pipeline::TrackOptions o;
+  o.method = method;
+  if (!apply_settings(a.sets, &o)) return std::nullopt;
+  return o;
+}
+
+eval::ManifestResults run_with(const eval::Manifest& manifest, const pipeline::TrackOptions& options,
+                               unsigned jobs, const std::function<void()>& done = {}) {
+  return eval::run_manifest_with(manifest, options.method, jobs, [&](const eval::RecordingEntry& e) {
+    eval::RecordingResult res = eval::evaluate_recording(e, options);
+    if (done) done();
+    return res;
+  });
+}
+
 int run_comparison(const EvalArgs& a, const eval::Manifest& manifest) {
   std::vector<eval::ManifestResults> runs;
   bool ok = true;
   for (const std::string& method : a.compare) {
-    runs.push_back(eval::run_manifest(manifest, method, a.jobs));
+    const auto options = options_of(method, a);
+    if (!options) return 2;
+    runs.push_back(run_with(manifest, *options, a.jobs));
     ok = ok && runs.back().all_ok();
   }
   fmt::print("{}", format_comparison(runs));
@@ -155,12 +177,13 @@ int run_manifest(const EvalArgs& args) {
   report::ProgressBar bar =
       report::ProgressBar::on_stderr("footnav eval", m.value.recordings.size());
   eval::ManifestResults r;
+  const auto options = options_of(a.method, a);
+  if (!options) return 2;
   if (a.html.empty()) {
-    r = eval::run_manifest_with(m.value, a.method, a.jobs, [&](const eval::RecordingEntry& e) {
-      eval::RecordingResult res = eval::evaluate_recording(e, a.method);
-      bar.advance();
-      return res;
-    });
+    r = run_with(m.value, *options, a.jobs, [&] { bar.advance(); });
+  } else if (!a.sets.empty()) {
+    print_error("eval: --set does not combine with --html yet");
+    return 2;
   } else {
     // Each recording's report goes to OUT_reports/<id>.html, linked from the page.
     const std::filesystem::path html(a.html);
@@ -196,6 +219,7 @@ void add_eval(CLI::App& app, int* status) {
                   "Methods to run side by side, one column each (e.g. paper,eskf,eskf-smooth)")
       ->delimiter(',')
       ->check(CLI::IsMember(pipeline::method_names()));
+  add_settings_option(sub, &args->sets);
   sub->add_option("--json", args->json, "Write the results as JSON to this file");
   sub->add_option("--html", args->html,
                   "With --manifest: an HTML page (table, a top view per recording, links to "

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "footnav/io/trajectory_csv.hpp"
+#include "footnav/pipeline/settings_fields.hpp"
 #include "footnav/pipeline/stream_track.hpp"
 #include "footnav/pipeline/track.hpp"
 #include "footnav/io/read_ahead.hpp"
@@ -30,6 +31,8 @@ struct TrackArgs {
   bool no_mag = false;
   bool quiet = false;
   bool list_methods = false;
+  bool list_settings = false;
+  std::vector<std::string> sets;  ///< --set NAME=VALUE
   io::ReadOptions read;
 };
 
@@ -54,6 +57,7 @@ class OutputSink : public pipeline::TrackSink {
 int run_track(const TrackArgs& a) {
   pipeline::TrackOptions options;
   if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options)) return 1;
+  if (!apply_settings(a.sets, &options)) return 2;
   options.smooth = a.smooth;
 
   // The recording is streamed through the tracker into the outputs: memory does not grow with
@@ -169,6 +173,9 @@ void add_track(CLI::App& app, int* status) {
   add_method_option(cmd, &args->method);
   cmd->add_flag("--list-methods", args->list_methods, "Print every method (name<TAB>description), the default first")
       ->excludes(recording);
+  add_settings_option(cmd, &args->sets);
+  cmd->add_flag("--list-settings", args->list_settings, "Print every setting of --method (NAME=DEFAULT)")
+      ->excludes(recording);
   cmd->add_flag("--smooth", args->smooth, "Rauch-Tung-Striebel smoothing of an ESKF method (offline)");
   cmd->add_flag("--no-mag", args->no_mag, "Ignore the magnetometer: heading from the gyro alone");
   cmd->add_flag("-q,--quiet", args->quiet, "Print nothing on success");
@@ -179,8 +186,15 @@ void add_track(CLI::App& app, int* status) {
       *status = 0;
       return;
     }
+    if (args->list_settings) {
+      pipeline::TrackOptions o;
+      o.method = args->method;
+      for (const auto& [name, value] : pipeline::settings_text(o)) fmt::print("{}={}\n", name, value);
+      *status = 0;
+      return;
+    }
     if (args->input.empty()) {
-      print_error("track: a recording file is required (or --list-methods)");
+      print_error("track: a recording file is required (or --list-methods, --list-settings)");
       *status = 2;
       return;
     }

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "footnav/pipeline/settings_fields.hpp"
 #include "json_output.hpp"
 
 namespace footnav::app {
@@ -30,6 +31,27 @@ CLI::Option* add_method_option(CLI::App* cmd, std::string* method, bool causal_o
                    "Tracking method: " + names + " (footnav track --list-methods says what each is)")
       ->check(CLI::IsMember(pipeline::method_names(causal_only)))
       ->capture_default_str();
+}
+
+CLI::Option* add_settings_option(CLI::App* cmd, std::vector<std::string>* sets) {
+  return cmd->add_option("--set", *sets,
+                         "NAME=VALUE: a setting of the method, repeatable (footnav track --list-settings)");
+}
+
+bool apply_settings(const std::vector<std::string>& sets, pipeline::TrackOptions* options) {
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      print_error("--set " + s + ": expected NAME=VALUE");
+      return false;
+    }
+    const std::string error = pipeline::set_field(s.substr(0, eq), s.substr(eq + 1), options);
+    if (!error.empty()) {
+      print_error(error);
+      return false;
+    }
+  }
+  return true;
 }
 
 bool tracking_options(const std::string& method, bool no_mag, const std::string& mag_cal_path,

@@ -12,6 +12,10 @@ void add_reader_options(CLI::App* cmd, io::ReadOptions* options);
 
 /// --method, from the method registry with its default; causal_only: the methods a stream can run.
 CLI::Option* add_method_option(CLI::App* cmd, std::string* method, bool causal_only = false);
+/// `--set NAME=VALUE`, repeatable: any setting of the method (footnav track --list-settings).
+CLI::Option* add_settings_option(CLI::App* cmd, std::vector<std::string>* sets);
+/// Applies every NAME=VALUE of `sets` to options (for options->method); prints the first error.
+bool apply_settings(const std::vector<std::string>& sets, pipeline::TrackOptions* options);
 
 /// Tracking options shared by track and report: the method, the magnetometer switch and an
 /// optional calibration file. Prints the error and returns false when the file is bad.

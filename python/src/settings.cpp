@@ -1,5 +1,7 @@
 #include "settings.hpp"
 
+#include "footnav/pipeline/settings_fields.hpp"
+
 #include <cmath>
 #include <set>
 #include <vector>
@@ -10,123 +12,9 @@ namespace {
 
 using core::CompassOutlierPolicy;
 using core::ZeroVelocityStatistic;
-
-/// The zero-velocity detector's fields, each name after `prefix` (shared by both methods).
-template <class V>
-void visit_detector(const std::string& prefix, core::ZeroVelocityDetectorSettings& d, V&& v) {
-  v(prefix + "statistic", d.statistic);
-  v(prefix + "window_s", d.window_s);
-  v(prefix + "accel_noise_mps2", d.accel_noise_mps2);
-  v(prefix + "gyro_noise_rad_s", d.gyro_noise_rad_s);
-  v(prefix + "paper_accel_threshold_mps2_sq", d.paper_accel_threshold_mps2_sq);
-  v(prefix + "paper_gyro_threshold_rad_s_sq", d.paper_gyro_threshold_rad_s_sq);
-  v(prefix + "threshold", d.threshold);
-  v(prefix + "adaptive", d.adaptive);
-  v(prefix + "adaptive_fraction", d.adaptive_fraction);
-  v(prefix + "peak_ratio", d.peak_ratio);
-  v(prefix + "memory_s", d.memory_s);
-  v(prefix + "threshold_min", d.threshold_min);
-  v(prefix + "threshold_max", d.threshold_max);
-  v(prefix + "hysteresis_ratio", d.hysteresis_ratio);
-  v(prefix + "min_stance_s", d.min_stance_s);
-  v(prefix + "min_swing_s", d.min_swing_s);
-  v(prefix + "min_swing_peak_rate_rad_s", d.min_swing_peak_rate_rad_s);
-}
-
-/// The sample gate's fields, by their own names (shared by every method).
-template <class V>
-void visit_gate(core::SampleGateSettings& g, V&& v) {
-  v("max_dt_s", g.max_dt_s);
-  v("accel_limit_mps2", g.accel_limit_mps2);
-  v("gyro_limit_rad_s", g.gyro_limit_rad_s);
-  v("mag_limit_uT", g.mag_limit_uT);
-  v("accel_full_scale_mps2", g.accel_full_scale_mps2);
-  v("gyro_full_scale_rad_s", g.gyro_full_scale_rad_s);
-}
-
-/// Calls v(name, field) for every field of the paper's settings, in the header's order.
-/// mag_calibration and use_magnetometer are TrackOptions' own (see apply_settings).
-template <class V>
-void visit(core::PaperTrackerSettings& s, V&& v) {
-  v("ahrs_kp_rad_s", s.ahrs.kp_rad_s);
-  v("ahrs_ki_rad_s2", s.ahrs.ki_rad_s2);
-  v("ahrs_max_bias_rad_s", s.ahrs.max_bias_rad_s);
-  v("ahrs_accel_norm_tolerance_mps2", s.ahrs.accel_norm_tolerance_mps2);
-  v("heading_kp", s.heading.kp);
-  v("heading_ki_per_s", s.heading.ki_per_s);
-  v("heading_error_limit_rad", s.heading.error_limit_rad);
-  v("heading_integral_limit_rad", s.heading.integral_limit_rad);
-  v("heading_outlier_policy", s.heading.outlier_policy);
-  v("heading_timed_fusion_period_s", s.heading.timed_fusion_period_s);
-  v("gait_accel_threshold_mps2_sq", s.gait.accel_threshold_mps2_sq);
-  v("gait_gyro_threshold_rad_s_sq", s.gait.gyro_threshold_rad_s_sq);
-  v("gait_lowpass_cutoff_hz", s.gait.lowpass_cutoff_hz);
-  v("gait_min_stance_s", s.gait.min_stance_s);
-  v("gait_min_swing_s", s.gait.min_swing_s);
-  v("adaptive_stance", s.adaptive_stance);
-  visit_detector("stance_detector_", s.adaptive.detector, v);
-  v("min_step_length_m", s.adaptive.min_step_length_m);
-  v("adaptive_accel_norm_tolerance_mps2", s.adaptive_accel_norm_tolerance_mps2);
-  v("swing_lead", s.adaptive.swing_lead);
-  v("zupt_a", s.zupt.a);
-  v("zupt_b", s.zupt.b);
-  v("height_enabled", s.height.enabled);
-  v("height_descent_rule", s.height.descent_rule);
-  v("height_t1_mps", s.height.t1_mps);
-  v("height_t2_mps", s.height.t2_mps);
-  v("height_t3_mps", s.height.t3_mps);
-  v("height_t4_mps", s.height.t4_mps);
-  v("height_b_up", s.height.b_up);
-  v("height_b_down", s.height.b_down);
-  v("init_duration_s", s.init_duration_s);
-  v("init_gyro_bias_from_stillness", s.init_gyro_bias_from_stillness);
-  v("init_min_duration_s", s.init_min_duration_s);
-  visit_gate(s.gate, v);
-  v("relevel_after_s", s.relevel_after_s);
-  v("mag_norm_tolerance", s.mag_norm_tolerance);
-  v("mag_dip_tolerance_rad", s.mag_dip_tolerance_rad);
-}
-
-/// The same for the ESKF methods.
-template <class V>
-void visit(core::EskfTrackerSettings& s, V&& v) {
-  v("filter_accel_noise_density", s.filter.accel_noise_density);
-  v("filter_gyro_noise_density", s.filter.gyro_noise_density);
-  v("filter_accel_bias_walk", s.filter.accel_bias_walk);
-  v("filter_gyro_bias_walk", s.filter.gyro_bias_walk);
-  v("filter_init_position_std_m", s.filter.init_position_std_m);
-  v("filter_init_velocity_std_mps", s.filter.init_velocity_std_mps);
-  v("filter_init_tilt_std_rad", s.filter.init_tilt_std_rad);
-  v("filter_init_yaw_std_rad", s.filter.init_yaw_std_rad);
-  v("filter_init_accel_bias_std_mps2", s.filter.init_accel_bias_std_mps2);
-  v("filter_init_gyro_bias_std_rad_s", s.filter.init_gyro_bias_std_rad_s);
-  visit_detector("detector_", s.detector, v);
-  v("reference_dt_s", s.reference_dt_s);
-  v("zupt_velocity_std_mps", s.zupt_velocity_std_mps);
-  v("zupt_threshold_ratio", s.zupt_threshold_ratio);
-  v("use_zaru", s.use_zaru);
-  v("zaru_rate_std_rad_s", s.zaru_rate_std_rad_s);
-  v("use_yaw_rate_update", s.use_yaw_rate_update);
-  v("yaw_rate_std_rad_s", s.yaw_rate_std_rad_s);
-  v("yaw_rate_gate", s.yaw_rate_gate);
-  v("use_level_aid", s.use_level_aid);
-  v("level_step_max_m", s.level_step_max_m);
-  v("level_height_std_m", s.level_height_std_m);
-  v("min_step_length_m", s.min_step_length_m);
-  v("in_place_position_std_m", s.in_place_position_std_m);
-  v("init_duration_s", s.init_duration_s);
-  v("init_gyro_bias_from_stillness", s.init_gyro_bias_from_stillness);
-  v("init_min_duration_s", s.init_min_duration_s);
-  visit_gate(s.gate, v);
-}
-
-// Enum fields travel as the names the command line and the docs use.
-const std::vector<std::pair<const char*, CompassOutlierPolicy>> kPolicies = {
-    {"clamp", CompassOutlierPolicy::kClamp}, {"reject", CompassOutlierPolicy::kReject}};
-const std::vector<std::pair<const char*, ZeroVelocityStatistic>> kStatistics = {
-    {"shoe", ZeroVelocityStatistic::kShoe}, {"are", ZeroVelocityStatistic::kAre},
-    {"mag", ZeroVelocityStatistic::kMag},   {"mv", ZeroVelocityStatistic::kMv},
-    {"paper", ZeroVelocityStatistic::kPaper}};
+using pipeline::kPolicies;
+using pipeline::kStatistics;
+using pipeline::visit;
 
 template <class E>
 std::string enum_name(const std::vector<std::pair<const char*, E>>& table, E e) {

@@ -16,6 +16,12 @@
 namespace footnav::eval {
 
 RecordingResult evaluate_recording(const RecordingEntry& recording, const std::string& method) {
+  pipeline::TrackOptions options;
+  options.method = method;
+  return evaluate_recording(recording, options);
+}
+
+RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeline::TrackOptions& options) {
   RecordingResult out;
   out.id = recording.id;
   io::ReadOptions read;
@@ -31,8 +37,6 @@ RecordingResult evaluate_recording(const RecordingEntry& recording, const std::s
     out.error = recording.path.string() + ": no samples";
     return out;
   }
-  pipeline::TrackOptions options;
-  options.method = method;
   return result_of_tracked(recording, samples, pipeline::track(samples, options));
 }
 

@@ -2,6 +2,7 @@
 add_library(footnav_pipeline
   methods.cpp
   rts_smoother.cpp
+  settings_fields.cpp
   stream_track.cpp
   summary_json.cpp
   track.cpp

@@ -165,3 +165,39 @@ TEST(TrackCli, EverySummaryCarriesEveryFaultCounterForEveryMethod) {
   }
   EXPECT_GE(methods, 4);
 }
+
+namespace {
+
+TEST(TrackCli, SetChangesASettingAndRejectsWhatIsNotOne) {
+  const fs::path d = scratch_dir("set");
+  const std::string rec = (d / "rec.csv").string();
+  ASSERT_EQ(run_footnav("simulate --scenario paper-1 --seed 2 -o " + rec + " -q", d).status, 0);
+  const auto list = run_footnav("track --list-settings", d);
+  ASSERT_EQ(list.status, 0) << list.output;
+  EXPECT_NE(list.output.find("\ndetector_threshold=60\n"), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find("\ndetector_statistic=shoe\n"), std::string::npos) << list.output;
+  const auto paper = run_footnav("track --method paper --list-settings", d);
+  EXPECT_NE(paper.output.find("gait_accel_threshold_mps2_sq="), std::string::npos) << paper.output;
+
+  const auto steps = [&](const std::string& extra) {
+    const fs::path summary = d / "s.json";
+    const auto r = run_footnav("track " + rec + " --summary " + summary.string() + " -q " + extra, d);
+    EXPECT_EQ(r.status, 0) << extra << ": " << r.output;
+    std::ifstream in(summary);
+    return nlohmann::json::parse(in)["steps"].get<int>();
+  };
+  const int normal = steps("");
+  EXPECT_GT(normal, 5);
+  // Swings shorter than 100 s are no steps.
+  EXPECT_EQ(steps("--set detector_min_swing_s=100"), 0);
+  EXPECT_EQ(steps("--set detector_min_swing_s=0.3"), normal);
+
+  for (const char* bad : {"--set nonsense=1", "--set detector_threshold=abc", "--set detector_adaptive=2",
+                          "--set detector_statistic=best", "--set detector_threshold", "--set =3"}) {
+    const auto r = run_footnav("track " + rec + " -q " + bad, d);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("--set"), std::string::npos) << bad << ": " << r.output;
+  }
+}
+
+}  // namespace

@@ -17,6 +17,8 @@ namespace footnav::eval {
 
 /// Evaluates one recording: read, track with `method`, metrics (plus samples, duration_s, steps).
 RecordingResult evaluate_recording(const RecordingEntry& recording, const std::string& method);
+/// The same with every tracking option given (options.method included).
+RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeline::TrackOptions& options);
 
 /// The result of a recording already tracked: its metrics against the truth and the faults.
 RecordingResult result_of_tracked(const RecordingEntry& recording, const std::vector<core::ImuSample>& samples,
