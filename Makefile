@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 DEMO_DIR ?= $(BUILD)/demo
 
-.PHONY: all deps configure build test demo bench clean test-sanitize fuzz size firmware-test golden
+.PHONY: all deps configure build test demo bench clean test-sanitize fuzz size firmware-test golden stance-model
 
 all: build
 
@@ -26,6 +26,13 @@ test: build
 golden: configure
 	@cmake --build $(BUILD) -j $(JOBS) --target footnav_write_golden
 	@$(BUILD)/tests/golden/footnav_write_golden $(CURDIR)/tests/golden
+
+# Retrains the learned stance statistic on the Vicon trials of FOOTNAV_DATA and rewrites its
+# generated parameters (docs/stance_model.md); the same recordings give the same file.
+FOOTNAV_DATA ?= $(CURDIR)/../shared/datasets
+stance-model: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target train_stance
+	@$(BUILD)/tools/train_stance/train_stance --data $(FOOTNAV_DATA) --write $(CURDIR)/include/footnav/core/detectors/stance_model_params.hpp
 
 # The core on the Cortex-M3 (docs/firmware.md). `make size` ends with the lines
 # "paper flash=N ram=N" and "eskf flash=N ram=N" (bytes, the tracker alone).

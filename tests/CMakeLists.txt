@@ -30,3 +30,11 @@ add_subdirectory(replay)
 add_subdirectory(badinput)
 add_subdirectory(faults)
 add_subdirectory(golden)
+
+# The learned stance statistic's parameters are what tools/train_stance writes, bit for bit.
+add_test(NAME StanceModel.GeneratedParametersAreWhatTrainingWrites
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:train_stance> -DDATA=${FOOTNAV_DATA_DIR}
+    -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/stance_model_params.hpp
+    -DEXPECTED=${PROJECT_SOURCE_DIR}/include/footnav/core/detectors/stance_model_params.hpp
+    -P ${PROJECT_SOURCE_DIR}/tools/train_stance/check_params.cmake)
+set_tests_properties(StanceModel.GeneratedParametersAreWhatTrainingWrites PROPERTIES SKIP_RETURN_CODE 77)

@@ -15,6 +15,7 @@ const char* to_string(ZeroVelocityStatistic s) {
     case ZeroVelocityStatistic::kMag: return "mag";
     case ZeroVelocityStatistic::kMv: return "mv";
     case ZeroVelocityStatistic::kPaper: return "paper";
+    case ZeroVelocityStatistic::kLearned: return "learned";
   }
   return "?";
 }
@@ -43,14 +44,20 @@ void ZeroVelocityDetector::reset() {
   stance_ = true;
   seen_swing_ = false;
   ln_peak_ = ln_floor_ = ln_threshold_;
-  block_head_ = blocks_ = 0;
-  block_elapsed_s_ = 0;
+  range_.reset();
+  shoe_range_.reset();
+  for (real& f : features_) f = 0;
   candidate_s_ = swing_s_ = 0;
   swing_peak_rate_sq_ = 0;
 }
 
 real ZeroVelocityDetector::statistic(const ZeroVelocityDetectorSettings& s, const Vec3* a,
                                      const Vec3* w, int n) {
+  return statistic(s.statistic, s, a, w, n);
+}
+
+real ZeroVelocityDetector::statistic(ZeroVelocityStatistic kind, const ZeroVelocityDetectorSettings& s,
+                                     const Vec3* a, const Vec3* w, int n) {
   if (n <= 0) return 0;
   const real inv_va = real(1) / (s.accel_noise_mps2 * s.accel_noise_mps2);
   const real inv_vw = real(1) / (s.gyro_noise_rad_s * s.gyro_noise_rad_s);
@@ -59,7 +66,8 @@ real ZeroVelocityDetector::statistic(const ZeroVelocityDetectorSettings& s, cons
   for (int k = 0; k < n; ++k) mean += a[k];
   mean = mean / real(n);
   real sum = 0;
-  switch (s.statistic) {
+  switch (kind) {
+    case ZeroVelocityStatistic::kLearned:
     case ZeroVelocityStatistic::kShoe: {  // Skog Eq. (8): GLRT with unknown gravity direction
       const Vec3 up = mean.normalized() * g;
       for (int k = 0; k < n; ++k)
@@ -93,6 +101,34 @@ real ZeroVelocityDetector::statistic(const ZeroVelocityDetectorSettings& s, cons
   return 0;
 }
 
+namespace {
+
+/// ln T for the learned features: T below 0.01 (a tenth of the noise floor's) reads as 0.01.
+real ln_feature(real t) { return std::log(t > real(0.01) ? t : real(0.01)); }
+
+}  // namespace
+
+real ZeroVelocityDetector::learned_statistic(const Vec3* a, const Vec3* w, int n, const Vec3& accel_b,
+                                             const Vec3& gyro_b, real dt_s) {
+  const ZeroVelocityDetectorSettings& s = settings_;
+  StanceFeatureInputs in;
+  in.ln_are = ln_feature(statistic(ZeroVelocityStatistic::kAre, s, a, w, n));
+  in.ln_mv = ln_feature(statistic(ZeroVelocityStatistic::kMv, s, a, w, n));
+  in.ln_mag = ln_feature(statistic(ZeroVelocityStatistic::kMag, s, a, w, n));
+  in.ln_shoe = ln_feature(statistic(ZeroVelocityStatistic::kShoe, s, a, w, n));
+  shoe_range_.update(in.ln_shoe, dt_s, s.memory_s);
+  in.ln_floor = shoe_range_.floor();
+  in.ln_peak = shoe_range_.peak();
+  const real dev = accel_b.norm() - kStandardGravity_mps2;
+  in.ln_rate_now = ln_feature(gyro_b.squared_norm() / (s.gyro_noise_rad_s * s.gyro_noise_rad_s));
+  in.ln_accel_dev_now = ln_feature(dev * dev / (s.accel_noise_mps2 * s.accel_noise_mps2));
+  stance_features(in, features_);
+  // T = exp(-z), bounded so that exp stays finite in float.
+  real z = stance_logit(s.model, features_);
+  z = z > real(60) ? real(60) : (z < real(-60) ? real(-60) : z);
+  return std::exp(-z);
+}
+
 bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) {
   const ZeroVelocityDetectorSettings& s = settings_;
   accel_[head_] = accel_b;
@@ -116,27 +152,17 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
     a[k] = accel_[idx];
     w[k] = gyro_[idx];
   }
-  const real T = statistic(s, a, w, n);
+  const real T = s.statistic == ZeroVelocityStatistic::kLearned
+                     ? learned_statistic(a, w, n, accel_b, gyro_b, dt_s)
+                     : statistic(s, a, w, n);
   const real ln_t = std::log(T > real(1e-12) ? T : real(1e-12));
 
   // Threshold: fixed, or adapted to the gait's stance floor and swing peak (ln T).
   real ln_thr = ln_threshold_;
   if (s.adaptive) {
-    // Sliding extrema of ln T over memory_s: block kBlocks-1 is the one being filled.
-    if (blocks_ == 0 || block_elapsed_s_ >= s.memory_s / kBlocks) {
-      block_head_ = (block_head_ + 1) % kBlocks;
-      if (blocks_ < kBlocks) ++blocks_;
-      block_min_[block_head_] = block_max_[block_head_] = ln_t;
-      block_elapsed_s_ = 0;
-    }
-    block_elapsed_s_ += dt_s;
-    block_min_[block_head_] = ln_t < block_min_[block_head_] ? ln_t : block_min_[block_head_];
-    block_max_[block_head_] = ln_t > block_max_[block_head_] ? ln_t : block_max_[block_head_];
-    ln_floor_ = ln_peak_ = ln_t;
-    for (int b = 0; b < blocks_; ++b) {
-      ln_floor_ = block_min_[b] < ln_floor_ ? block_min_[b] : ln_floor_;
-      ln_peak_ = block_max_[b] > ln_peak_ ? block_max_[b] : ln_peak_;
-    }
+    range_.update(ln_t, dt_s, s.memory_s);  // sliding extrema of ln T over memory_s
+    ln_floor_ = range_.floor();
+    ln_peak_ = range_.peak();
     if (seen_swing_) {
       const real by_floor = ln_floor_ + s.adaptive_fraction * (ln_peak_ - ln_floor_);
       const real by_peak = ln_peak_ - ln_peak_ratio_;

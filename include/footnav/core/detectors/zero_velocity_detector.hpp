@@ -7,6 +7,8 @@
 //   ARE         T = 1/(3N) sum_k |w_k|^2 / sigma_w^2
 //   MAG         T = 1/N    sum_k (|a_k| - g)^2 / sigma_a^2
 //   MV          T = 1/(3N) sum_k |a_k - a_mean|^2 / sigma_a^2
+//   Learned     T = exp(-z), z the log-odds of stance of a model trained on motion-capture stance
+//               labels (stance_model.hpp), read against threshold 1 without adaptation
 //   Paper       T = max_k max((|a_k| - g)^2 / T_a, |w_k|^2 / T_w): Zheng & Peng Eq. (9-11) on the
 //               window, with gravity removed by magnitude (no attitude is needed), so stance is
 //               T < 1 with the paper's own thresholds.
@@ -32,13 +34,15 @@
 
 #include <cstdint>
 
+#include "footnav/core/detectors/stance_model.hpp"
+#include "footnav/core/detectors/stance_model_params.hpp"
 #include "footnav/core/math/vec3.hpp"
 
 namespace footnav::core {
 
-enum class ZeroVelocityStatistic : uint8_t { kShoe, kAre, kMag, kMv, kPaper };
+enum class ZeroVelocityStatistic : uint8_t { kShoe, kAre, kMag, kMv, kPaper, kLearned };
 
-/// Name as used on the command line ("shoe", "are", "mag", "mv", "paper").
+/// Name as used on the command line ("shoe", "are", "mag", "mv", "paper", "learned").
 const char* to_string(ZeroVelocityStatistic s);
 
 struct ZeroVelocityDetectorSettings {
@@ -59,6 +63,7 @@ struct ZeroVelocityDetectorSettings {
   real min_stance_s = real(0.01);        ///< s the raw decision must hold before a stance begins
   real min_swing_s = real(0.3);          ///< s: shorter swings are flagged short (no step)
   real min_swing_peak_rate_rad_s = real(2.0);  ///< rad/s: a swing never this fast is in place (0: none; docs/eskf.md)
+  StanceModel model = kStanceModelParams;  ///< the learned statistic's weights
 };
 
 struct ZeroVelocityDiagnostics {
@@ -77,7 +82,6 @@ struct ZeroVelocityDiagnostics {
 class ZeroVelocityDetector {
  public:
   static constexpr int kCapacity = 64;  ///< samples: window_s at 400 Hz needs 0.16 s at most
-  static constexpr int kBlocks = 25;    ///< blocks of memory_s / kBlocks for the floor and peak
 
   explicit ZeroVelocityDetector(const ZeroVelocityDetectorSettings& settings = {});
 
@@ -89,9 +93,15 @@ class ZeroVelocityDetector {
   const ZeroVelocityDiagnostics& diagnostics() const { return diag_; }
   const ZeroVelocityDetectorSettings& settings() const { return settings_; }
 
+  /// The learned statistic's features at the last update (any statistic): for training.
+  const real* features() const { return features_; }
+
   /// The normalised statistic over `n` samples (oldest first): exported for tests and tools.
+  /// kLearned, which needs the detector's state, gives its main input, SHOE.
   static real statistic(const ZeroVelocityDetectorSettings& s, const Vec3* accel_b,
                         const Vec3* gyro_b, int n);
+  static real statistic(ZeroVelocityStatistic kind, const ZeroVelocityDetectorSettings& s,
+                        const Vec3* accel_b, const Vec3* gyro_b, int n);
 
  private:
   ZeroVelocityDetectorSettings settings_;
@@ -101,9 +111,9 @@ class ZeroVelocityDetector {
   int head_ = 0, count_ = 0;
   bool stance_ = true;
   bool seen_swing_ = false;
-  real block_min_[kBlocks] = {}, block_max_[kBlocks] = {};  ///< ln T extrema per block
-  int block_head_ = 0, blocks_ = 0;
-  real block_elapsed_s_ = 0;
+  SlidingRange range_;         ///< ln T of the statistic in use (the adaptive threshold)
+  SlidingRange shoe_range_;    ///< ln T_shoe (the learned statistic's context)
+  real features_[kStanceFeatures] = {};
   real ln_peak_ = 0, ln_floor_ = 0;
   real candidate_s_ = 0;  ///< s the raw decision has said stance during a swing
   real swing_s_ = 0;      ///< s of the current swing
@@ -118,6 +128,9 @@ class ZeroVelocityDetector {
     real x_ = 0, value_ = 1;
   };
   ExpCache exp_threshold_, exp_floor_, exp_peak_;
+
+  real learned_statistic(const Vec3* a, const Vec3* w, int n, const Vec3& accel_b,
+                         const Vec3& gyro_b, real dt_s);
 };
 
 }  // namespace footnav::core

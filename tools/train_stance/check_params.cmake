@@ -1,0 +1,15 @@
+# Retrains the stance model into a scratch file and compares it with the committed parameters:
+# the generated header is what the training program writes, bit for bit. Exit 77: no data.
+if(NOT EXISTS "${DATA}/manifest.json")
+  message("skipped: no manifest.json in ${DATA} (set FOOTNAV_DATA)")
+  cmake_language(EXIT 77)
+endif()
+execute_process(COMMAND "${TOOL}" --data "${DATA}" --write "${SCRATCH}" RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "train_stance failed (${rc})")
+endif()
+file(READ "${SCRATCH}" produced)
+file(READ "${EXPECTED}" committed)
+if(NOT produced STREQUAL committed)
+  message(FATAL_ERROR "${EXPECTED} differs from what train_stance writes now (run make stance-model)")
+endif()
