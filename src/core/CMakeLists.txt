@@ -11,6 +11,7 @@ add_library(footnav_core
   sensors/tilt_compass.cpp
   # stance detectors
   detectors/gait_detector.cpp
+  detectors/sliding_range.cpp
   detectors/stance_model.cpp
   detectors/zero_velocity_detector.cpp
   # the paper's chain

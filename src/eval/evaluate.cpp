@@ -59,11 +59,10 @@ Result<MetricList> evaluate_truths(const RecordingEntry& recording,
       if (truth.source == "pyshoe-mat") {
         Result<double> best = read_pyshoe_best_tuned_armse(recording.path);
         if (!best) return R::failure(best.error);
-        const auto armse = std::find_if(out.begin(), out.end(),
-                                        [](const auto& kv) { return kv.first == "armse_2d_m"; });
+        const double* armse = find_metric(out, "armse_2d_m");
         append(&out, {{"pyshoe_best_armse_m", best.value},
                       {"armse_over_pyshoe_best",
-                       armse == out.end() ? kNan : armse->second / best.value}});
+                       armse == nullptr ? kNan : *armse / best.value}});
       }
     } else if (truth.kind == "footprints") {
       Result<Footprints> gcp = read_footprints_mat(truth.path);

@@ -7,6 +7,13 @@
 
 namespace footnav::eval {
 
+const double* find_metric(const MetricList& m, const std::string& name) {
+  for (const auto& kv : m) {
+    if (kv.first == name) return &kv.second;
+  }
+  return nullptr;
+}
+
 namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 

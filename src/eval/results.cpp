@@ -15,13 +15,6 @@ bool is_count(const std::string& name) {
          name == "strides_true" || name == "steps_detected" || name == "height_direction_ok";
 }
 
-const double* find_metric(const MetricList& m, const std::string& name) {
-  for (const auto& kv : m) {
-    if (kv.first == name) return &kv.second;
-  }
-  return nullptr;
-}
-
 std::string format_value(const std::string& name, double v) {
   if (std::isnan(v)) return "nan";
   char buf[64];

@@ -94,6 +94,19 @@ double parse_field(const std::string& s) {
   return end == s.c_str() ? kNan : v;
 }
 
+/// `trial_error`'s index (0..3) of pyshoe's best tuned detector: SHOE, ARED, AMVD, MBGTD.
+Result<std::size_t> best_tuned_detector(mat_t* mat, const std::string& file, std::vector<double>* errors) {
+  auto e = read_array(mat, file, "trial_error");
+  if (!e) return Result<std::size_t>::failure(e.error);
+  if (e.value.data.size() < 4) {
+    return Result<std::size_t>::failure(file + ": `trial_error` has " + std::to_string(e.value.data.size()) +
+                                        " values, expected 5 (shoe, ared, amvd, mbgtd, vicon)");
+  }
+  *errors = std::move(e.value.data);
+  return Result<std::size_t>::success(
+      std::size_t(std::min_element(errors->begin(), errors->begin() + 4) - errors->begin()));
+}
+
 }  // namespace
 
 Result<Trajectory> read_pyshoe_truth(const std::filesystem::path& mat_path) {
@@ -129,13 +142,10 @@ Result<double> read_pyshoe_best_tuned_armse(const std::filesystem::path& mat_pat
   auto mat = open_mat(mat_path);
   if (!mat) return R::failure(mat.error);
   if (!MatVar(Mat_VarReadInfo(mat.value.get(), "trial_error"))) return R::success(kNan);
-  auto e = read_array(mat.value.get(), file, "trial_error");
-  if (!e) return R::failure(e.error);
-  if (e.value.data.size() < 4) {
-    return R::failure(file + ": `trial_error` has " + std::to_string(e.value.data.size()) +
-                      " values, expected 5 (shoe, ared, amvd, mbgtd, vicon)");
-  }
-  return R::success(*std::min_element(e.value.data.begin(), e.value.data.begin() + 4));
+  std::vector<double> errors;
+  auto best = best_tuned_detector(mat.value.get(), file, &errors);
+  if (!best) return R::failure(best.error);
+  return R::success(errors[best.value]);
 }
 
 Result<std::vector<uint8_t>> read_pyshoe_stance_labels(const std::filesystem::path& mat_path) {
@@ -143,12 +153,11 @@ Result<std::vector<uint8_t>> read_pyshoe_stance_labels(const std::filesystem::pa
   const std::string file = mat_path.string();
   auto mat = open_mat(mat_path);
   if (!mat) return R::failure(mat.error);
-  auto errors = read_array(mat.value.get(), file, "trial_error");
-  if (!errors) return R::failure(errors.error);
-  if (errors.value.data.size() < 4) return R::failure(file + ": `trial_error` has fewer than 4 values");
-  const auto best = std::min_element(errors.value.data.begin(), errors.value.data.begin() + 4);
+  std::vector<double> errors;
+  auto best = best_tuned_detector(mat.value.get(), file, &errors);
+  if (!best) return R::failure(best.error);
   const char* names[4] = {"zv_shoe_opt", "zv_ared_opt", "zv_amvd_opt", "zv_mbgtd_opt"};
-  const char* name = names[best - errors.value.data.begin()];
+  const char* name = names[best.value];
   auto zv = read_array(mat.value.get(), file, name);
   if (!zv) return R::failure(zv.error);
   std::vector<uint8_t> labels;

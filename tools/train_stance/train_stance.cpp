@@ -118,9 +118,8 @@ double label_accuracy(const StanceModel& model, const Trial& t) {
 }
 
 double metric(const footnav::eval::MetricList& m, const char* name) {
-  for (const auto& [k, v] : m)
-    if (k == name) return v;
-  return NAN;
+  const double* v = footnav::eval::find_metric(m, name);
+  return v ? *v : NAN;
 }
 
 std::string header_text(const StanceModel& m) {

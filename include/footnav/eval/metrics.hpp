@@ -17,6 +17,9 @@ namespace footnav::eval {
 /// Named metric values in report order. NaN marks a value that could not be computed.
 using MetricList = std::vector<std::pair<std::string, double>>;
 
+/// The value named `name`, or null.
+const double* find_metric(const MetricList& m, const std::string& name);
+
 /// `closed_loop`: the foot ends where it started.
 struct ClosedLoopMetrics {
   double return_error_2d_m = 0;  ///< |final position - start| in x-y (the last pose: every method alike)

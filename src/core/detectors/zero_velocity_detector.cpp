@@ -111,18 +111,17 @@ real ln_feature(real t) { return std::log(t > real(0.01) ? t : real(0.01)); }
 real ZeroVelocityDetector::learned_statistic(const Vec3* a, const Vec3* w, int n, const Vec3& accel_b,
                                              const Vec3& gyro_b, real dt_s) {
   const ZeroVelocityDetectorSettings& s = settings_;
-  StanceFeatureInputs in;
-  in.ln_are = ln_feature(statistic(ZeroVelocityStatistic::kAre, s, a, w, n));
-  in.ln_mv = ln_feature(statistic(ZeroVelocityStatistic::kMv, s, a, w, n));
-  in.ln_mag = ln_feature(statistic(ZeroVelocityStatistic::kMag, s, a, w, n));
-  in.ln_shoe = ln_feature(statistic(ZeroVelocityStatistic::kShoe, s, a, w, n));
-  shoe_range_.update(in.ln_shoe, dt_s, s.memory_s);
-  in.ln_floor = shoe_range_.floor();
-  in.ln_peak = shoe_range_.peak();
+  real* x = features_;
+  x[kLnAre] = ln_feature(statistic(ZeroVelocityStatistic::kAre, s, a, w, n));
+  x[kLnMv] = ln_feature(statistic(ZeroVelocityStatistic::kMv, s, a, w, n));
+  x[kLnMag] = ln_feature(statistic(ZeroVelocityStatistic::kMag, s, a, w, n));
+  x[kLnShoe] = ln_feature(statistic(ZeroVelocityStatistic::kShoe, s, a, w, n));
+  shoe_range_.update(x[kLnShoe], dt_s, s.memory_s);
+  x[kAboveFloor] = x[kLnShoe] - shoe_range_.floor();
+  x[kGaitRange] = shoe_range_.peak() - shoe_range_.floor();
   const real dev = accel_b.norm() - kStandardGravity_mps2;
-  in.ln_rate_now = ln_feature(gyro_b.squared_norm() / (s.gyro_noise_rad_s * s.gyro_noise_rad_s));
-  in.ln_accel_dev_now = ln_feature(dev * dev / (s.accel_noise_mps2 * s.accel_noise_mps2));
-  stance_features(in, features_);
+  x[kLnRateNow] = ln_feature(gyro_b.squared_norm() / (s.gyro_noise_rad_s * s.gyro_noise_rad_s));
+  x[kLnAccelDevNow] = ln_feature(dev * dev / (s.accel_noise_mps2 * s.accel_noise_mps2));
   // T = exp(-z), bounded so that exp stays finite in float.
   real z = stance_logit(s.model, features_);
   z = z > real(60) ? real(60) : (z < real(-60) ? real(-60) : z);

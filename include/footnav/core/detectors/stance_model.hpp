@@ -13,43 +13,20 @@
 // motion-capture stance labels of pyshoe's Vicon trials.
 #pragma once
 
-#include "footnav/core/math/vec3.hpp"
+#include "footnav/core/math/real.hpp"
 
 namespace footnav::core {
 
-inline constexpr int kStanceFeatures = 8;
+/// The features, in this order (x[kLnAre] ... x[kLnAccelDevNow]).
+enum StanceFeature : int {
+  kLnAre, kLnMv, kLnMag, kLnShoe, kAboveFloor, kGaitRange, kLnRateNow, kLnAccelDevNow,
+  kStanceFeatures
+};
 
 struct StanceModel {
   real weights[kStanceFeatures] = {};
   real bias = 0;
 };
-
-/// Sliding floor and peak of a value over a time span, kept as the extrema of kBlocks blocks:
-/// fixed memory whatever the rate.
-class SlidingRange {
- public:
-  static constexpr int kBlocks = 25;
-
-  void reset();
-  void update(real x, real dt_s, real memory_s);
-  real floor() const { return floor_; }
-  real peak() const { return peak_; }
-
- private:
-  real min_[kBlocks] = {}, max_[kBlocks] = {};
-  int head_ = 0, blocks_ = 0;
-  real elapsed_s_ = 0;
-  real floor_ = 0, peak_ = 0;
-};
-
-struct StanceFeatureInputs {
-  real ln_are = 0, ln_mv = 0, ln_mag = 0, ln_shoe = 0;  ///< window statistics (ln T)
-  real ln_floor = 0, ln_peak = 0;                       ///< sliding range of ln_shoe
-  real ln_rate_now = 0, ln_accel_dev_now = 0;           ///< the newest sample
-};
-
-/// The feature vector of the header's list, in that order.
-void stance_features(const StanceFeatureInputs& in, real x[kStanceFeatures]);
 
 /// Log-odds of stance.
 real stance_logit(const StanceModel& model, const real x[kStanceFeatures]);

@@ -34,6 +34,7 @@
 
 #include <cstdint>
 
+#include "footnav/core/detectors/sliding_range.hpp"
 #include "footnav/core/detectors/stance_model.hpp"
 #include "footnav/core/detectors/stance_model_params.hpp"
 #include "footnav/core/math/vec3.hpp"
@@ -93,7 +94,7 @@ class ZeroVelocityDetector {
   const ZeroVelocityDiagnostics& diagnostics() const { return diag_; }
   const ZeroVelocityDetectorSettings& settings() const { return settings_; }
 
-  /// The learned statistic's features at the last update (any statistic): for training.
+  /// The learned statistic's features at the last update (with that statistic): for training.
   const real* features() const { return features_; }
 
   /// The normalised statistic over `n` samples (oldest first): exported for tests and tools.
