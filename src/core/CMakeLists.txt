@@ -24,6 +24,7 @@ add_library(footnav_core
   # the error-state Kalman filter
   eskf/eskf.cpp
   eskf/eskf_tracker.cpp
+  eskf/rolling_pivot.cpp
 )
 add_library(footnav::core ALIAS footnav_core)
 set_target_properties(footnav_core PROPERTIES EXPORT_NAME core OUTPUT_NAME footnav_core)

@@ -226,3 +226,37 @@ TEST(EskfTracker, SwingInPlaceHoldsTheFootAndIsNoStep) {
     }
   }
 }
+
+namespace footnav::core {
+namespace {
+
+// A sensor 6 cm above the contact its foot rolls about: the estimator finds that height from the
+// rigid-body accelerations alone, and a foot that never rolls leaves the prior in force.
+TEST(RollingPivot, FindsTheSensorHeightOverTheContact) {
+  RollingPivotSettings settings;
+  settings.prior_height_m = real(0.05);
+  settings.min_rate_rad_s = 0;  // every sample counts
+  const Vec3 r_w{real(-0.10), real(0.01), real(0.06)};
+  const real dt = real(0.005);
+  RollingPivot pivot(settings);
+  Vec3 prev;
+  for (int k = 0; k < 2000; ++k) {
+    const real t = k * dt;
+    const Vec3 w{real(0.5 * std::sin(3 * t)), real(2.0 * std::sin(5 * t)), real(0.2 * std::cos(7 * t))};
+    const Vec3 alpha = (w - prev) / dt;  // the estimator's own difference
+    const Vec3 accel = alpha.cross(r_w) + w.cross(w.cross(r_w));
+    pivot.add(w, accel, dt, k == 0);
+    prev = w;
+  }
+  pivot.solve();
+  // 10 s of rolling against a prior of 1 s: the blend is 10/11 of the samples' answer.
+  EXPECT_NEAR(pivot.height_m(), (10 * 0.06 + 1 * 0.05) / 11, 2e-3);
+
+  RollingPivot still(settings);
+  for (int k = 0; k < 2000; ++k) still.add(Vec3{}, Vec3{0, 0, real(0.01)}, dt, k == 0);
+  still.solve();
+  EXPECT_EQ(still.height_m(), real(0.05));
+}
+
+}  // namespace
+}  // namespace footnav::core

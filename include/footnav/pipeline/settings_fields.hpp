@@ -108,6 +108,13 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("reference_dt_s", s.reference_dt_s);
   v("zupt_velocity_std_mps", s.zupt_velocity_std_mps);
   v("zupt_threshold_ratio", s.zupt_threshold_ratio);
+  v("use_rolling_contact", s.use_rolling_contact);
+  v("pivot_forget_s", s.pivot.forget_s);
+  v("pivot_min_stance_s", s.pivot.min_stance_s);
+  v("pivot_max_height_m", s.pivot.max_height_m);
+  v("pivot_min_rate_rad_s", s.pivot.min_rate_rad_s);
+  v("pivot_prior_height_m", s.pivot.prior_height_m);
+  v("pivot_prior_s", s.pivot.prior_s);
   v("use_zaru", s.use_zaru);
   v("zaru_rate_std_rad_s", s.zaru_rate_std_rad_s);
   v("use_yaw_rate_update", s.use_yaw_rate_update);

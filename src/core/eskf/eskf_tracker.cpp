@@ -19,13 +19,15 @@ Quat attitude_from_gravity(const Vec3& accel_mean_b) {
 }  // namespace
 
 EskfTracker::EskfTracker(const EskfTrackerSettings& settings)
-    : settings_(settings), filter_(settings.filter), detector_(settings.detector), gate_(settings.gate) {
+    : settings_(settings), filter_(settings.filter), detector_(settings.detector), pivot_(settings.pivot),
+      gate_(settings.gate) {
   reset();
 }
 
 void EskfTracker::reset() {
   filter_.reset(Quat::identity(), Vec3{});
   detector_.reset();
+  pivot_.reset();
   diag_ = EskfTrackerDiagnostics{};
   faults_ = TrackerFaults{};
   gate_.reset();
@@ -58,7 +60,7 @@ void EskfTracker::initialise() {
   level_active_ = true;  // the start-up stance is the height reference
 }
 
-void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stance_sample) {
+void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s, bool first_stance_sample) {
   const EskfTrackerSettings& st = settings_;
   // Per-sample variances scaled by reference_dt / dt: the same information per second of stance.
   const real scale = st.reference_dt_s / (dt_s > real(1e-6) ? dt_s : real(1e-6));
@@ -68,7 +70,9 @@ void EskfTracker::stance_updates(const ImuSample& s, real dt_s, bool first_stanc
     ++diag_.stance_without_zupt;
   } else {
     const real v_before_sq = filter_.v_w().squared_norm();
-    if (filter_.update_block(kEskfV, -filter_.v_w(), {vv, vv, vv})) {
+    // The contact stands still; the sensor h above it moves at w x (h up) while the foot rolls.
+    const Vec3 v_sensor_w = st.use_rolling_contact ? w_w.cross(Vec3{0, 0, pivot_.height_m()}) : Vec3{};
+    if (filter_.update_block(kEskfV, v_sensor_w - filter_.v_w(), {vv, vv, vv})) {
       ++diag_.zupts;
     } else {
       ++faults_.rejected_updates;
@@ -184,12 +188,23 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
       step_first_sample_ = index;
       vz_max_ = vz_min_ = 0;
       level_ref_z_m_ = filter_.p_w().z;  // the stance just left is the next step's reference
+      if (settings_.use_rolling_contact) {
+        pivot_.solve();
+        diag_.pivot_height_m = pivot_.height_m();
+      }
     }
     inconsistent_s_ = 0;
     const real vz = filter_.v_w().z;
     vz_max_ = vz > vz_max_ ? vz : vz_max_;
     vz_min_ = vz < vz_min_ ? vz : vz_min_;
   } else {
+    Vec3 w_w;  // the world angular rate, for the rolling contact only
+    if (settings_.use_rolling_contact) {
+      w_w = filter_.q_b_to_w().rotate(s.gyro_b - filter_.gyro_bias_b());
+      const Vec3 accel_w = filter_.q_b_to_w().rotate(s.accel_b - filter_.accel_bias_b()) -
+                           Vec3{0, 0, kStandardGravity_mps2};
+      pivot_.add(w_w, accel_w, dt, in_swing_);
+    }
     bool first_stance_sample = false;
     if (in_swing_) {
       in_swing_ = false;
@@ -220,7 +235,7 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
         e.height_class = std::fabs(dz) < settings_.level_step_max_m ? 0 : (dz > 0 ? 1 : -1);
       }
     }
-    stance_updates(s, dt, first_stance_sample);
+    stance_updates(s, w_w, dt, first_stance_sample);
     if (first_stance_sample) {
       pending_step_.heading_rad = filter_.q_b_to_w().to_euler().yaw;
       step_pending_ = true;

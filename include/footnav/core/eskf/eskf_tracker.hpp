@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "footnav/core/eskf/eskf.hpp"
+#include "footnav/core/eskf/rolling_pivot.hpp"
 #include "footnav/core/tracker/sample.hpp"
 #include "footnav/core/tracker/sample_gate.hpp"
 #include "footnav/core/tracker/tracker_output.hpp"
@@ -28,6 +29,8 @@ struct EskfTrackerSettings {
   real reference_dt_s = real(0.01);          ///< s: the update noises below are per sample at this interval
   real zupt_velocity_std_mps = real(0.015);  ///< m/s per sample at reference_dt_s (OpenShoe: 0.01)
   real zupt_threshold_ratio = real(0.65);    ///< ZUPT only where T < ratio * threshold: the quiet core of a stance
+  bool use_rolling_contact = false;          ///< ZUPT on the contact the foot rolls about, not the sensor (rolling_pivot.hpp; docs/eskf.md)
+  RollingPivotSettings pivot;                ///< how the sensor's height over that contact is found
   bool use_zaru = false;                     ///< zero angular rate update in stance (off: the foot rolls heel to toe)
   real zaru_rate_std_rad_s = real(0.02);     ///< rad/s per sample at reference_dt_s: stance micro-rotation
   bool use_yaw_rate_update = false;          ///< world-vertical rate = 0 in stance (off: the foot pivots in turns)
@@ -52,6 +55,7 @@ struct EskfTrackerDiagnostics {
   uint32_t stance_without_zupt = 0;  ///< stance samples above zupt_threshold_ratio * threshold
   uint32_t level_aids = 0;    ///< height pseudo-measurements applied
   uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
+  real pivot_height_m = 0;    ///< m: the sensor's height over the rolling contact, as estimated
   ZeroVelocityDiagnostics detector;
 };
 
@@ -73,11 +77,12 @@ class EskfTracker {
 
  private:
   void initialise();
-  void stance_updates(const ImuSample& s, real dt_s, bool first_stance_sample);
+  void stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s, bool first_stance_sample);
 
   EskfTrackerSettings settings_;
   Eskf filter_;
   ZeroVelocityDetector detector_;
+  RollingPivot pivot_;
   EskfTrackerDiagnostics diag_;
   TrackerFaults faults_;
   SampleGate gate_;
