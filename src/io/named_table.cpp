@@ -53,24 +53,20 @@ Result<NumericTable> read_named_csv(const std::string& path,
       }
       continue;
     }
-    auto bad = [&](const std::string& what) -> bool {
-      if (!line.terminated) {
-        table.warnings.push_back(
-            IoError{path, line.number, 0, "line dropped: " + what + " (last line, cut off?)"}
-                .to_string());
-        return true;
-      }
-      return false;
-    };
+    // A last line without line end may be cut inside a number that still parses: dropped,
+    // with one warning, whether it parses or not.
+    if (!line.terminated) {
+      table.warnings.push_back(
+          IoError{path, line.number, 0, "line dropped: " + cut_off_line_message()}.to_string());
+      continue;
+    }
     if (int(f.size()) < needed) {
       const std::string what = "missing field " + std::to_string(f.size() + 1) + " (" +
                                names[f.size()] + "): found " + std::to_string(f.size()) +
                                " fields, expected " + std::to_string(needed);
-      if (bad(what)) continue;
       return IoError{path, line.number, line.text.size() + 1, what};
     }
     const size_t start = table.values.size();
-    bool ok = true;
     for (size_t k = 0; k < wanted.size(); ++k) {
       const std::string_view field = f[size_t(index[k])];
       double v;
@@ -78,17 +74,9 @@ Result<NumericTable> read_named_csv(const std::string& path,
         const std::string what = "non-numeric field " + std::to_string(index[k] + 1) + " (" +
                                  std::string(wanted[k]) + ") " + quote_field(field) +
                                  ", expected a number";
-        if (bad(what)) {
-          ok = false;
-          break;
-        }
         return IoError{path, line.number, size_t(field.data() - line.text.data()) + 1, what};
       }
       table.values.push_back(v);
-    }
-    if (!ok) {
-      table.values.resize(start);
-      continue;
     }
     if (start >= table.columns) {
       const double prev = table.values[start - table.columns];

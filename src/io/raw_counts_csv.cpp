@@ -278,6 +278,11 @@ Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunk
     size_t column = 0;
     switch (parser.parse(line.text, &s, &reason, &column)) {
       case RawLineKind::sample:
+        // Without a line end the line may be cut inside its last count, which still parses.
+        if (!line.terminated) {
+          builder.drop_cut_off_line(line.number);
+          break;
+        }
         if (auto e = builder.add(s, line.number, 1)) return *e;
         builder.maybe_flush(line.text.data());
         any_mag_column = any_mag_column || parser.has_mag_columns();
@@ -285,7 +290,7 @@ Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunk
       case RawLineKind::bad:
         // A board cut off mid-write leaves a partial last line: keep what came before.
         if (!line.terminated) {
-          builder.drop_line(line.number, std::string(reason) + " (last line, cut off?)");
+          builder.drop_cut_off_line(line.number, reason);
           break;
         }
         return IoError{path, line.number, column, reason};

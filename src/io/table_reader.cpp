@@ -79,12 +79,22 @@ void RecordingBuilder::drop_line(size_t line, const std::string& why) {
   warn(line, "line dropped: " + why);
 }
 
+void RecordingBuilder::drop_cut_off_line(size_t line, const std::string& why) {
+  drop_line(line, cut_off_line_message(why));
+}
+
 Result<Recording> RecordingBuilder::finish() {
   if (count_ == 0)
     return IoError{path_, last_line_, 0, "no data rows (header only?), expected at least one sample"};
   if (!rate_decided_) decide_rate();
   if (stream_ != nullptr) flush(nullptr);
   return std::move(rec_);
+}
+
+std::string cut_off_line_message(const std::string& why) {
+  std::string s = "no line end after the last line (file cut off mid-write?): its sample is not tracked";
+  if (!why.empty()) s += " (" + why + ")";
+  return s;
 }
 
 std::optional<IoError> check_text(const std::string& path, std::string_view data,
@@ -186,6 +196,19 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
   while (lines.next(line)) {
     if (line.number <= header_lines) continue;
     const std::string_view text = line.text;
+    if (!line.terminated && !is_blank(text) && !(spec.hash_comments && trim(text).front() == '#')) {
+      bool data_row = true;
+      if (!spec.row_tag.empty()) {
+        if (spec.delimiter == 0)
+          split_ws(text, f, 2);
+        else
+          split(text, spec.delimiter, f, 2);
+        // Cut inside the tag counts too: the first field is then a prefix of it.
+        data_row = !f.empty() && spec.row_tag.substr(0, trim(f[0]).size()) == trim(f[0]);
+      }
+      if (data_row) b.drop_cut_off_line(line.number);
+      continue;
+    }
     if (fast_ok && !text.empty() && fast_row(text, spec.delimiter, needed, wanted, vals.data())) {
       core::ImuSample s;
       s.t_s = vals[size_t(spec.time.index)] * spec.time.scale;
@@ -218,13 +241,8 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
       split(text, spec.delimiter, f, size_t(needed) + 1);  // a huge line: no field list of it
     if (!spec.row_tag.empty() && (f.empty() || trim(f[0]) != spec.row_tag)) continue;
 
-    // A bad row is an error, unless it is the last line and has no line end: a recording
-    // cut off mid-write keeps its complete rows and says which line it dropped.
+    // A bad row is an error (a last line without line end was dropped above).
     auto bad = [&](size_t column, const std::string& what) -> std::optional<IoError> {
-      if (!line.terminated) {
-        b.drop_line(line.number, what + " (last line, cut off?)");
-        return std::nullopt;
-      }
       return IoError{b.path(), line.number, column, what};
     };
     auto col_of = [&](int i) { return size_t(f[size_t(i)].data() - text.data()) + 1; };
@@ -241,7 +259,6 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
 
     size_t nan_count = 0;
     std::optional<IoError> err;
-    bool dropped = false;
     auto get = [&](const ColumnPick& p, double& out) -> bool {
       if (p.index < 0) {
         out = std::nan("");
@@ -258,7 +275,6 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
         const std::string what = "non-numeric " + column_label(spec, p.index) + " " +
                                  quote_field(field) + ", expected a number";
         err = bad(col_of(p.index), what);
-        if (!err) dropped = true;
         return false;
       }
       if (p.valid_index >= 0) {
@@ -292,7 +308,6 @@ Result<Recording> read_table(std::string_view data, size_t header_lines, const T
     for (int i = 0; i < 3 && ok && has_mag; ++i) ok = get(spec.mag[i], v[6 + i]);
     if (!ok) {
       if (err) return *err;
-      (void)dropped;
       continue;
     }
     s.accel_b = {v[0], v[1], v[2]};

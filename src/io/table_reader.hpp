@@ -32,6 +32,10 @@ class RecordingBuilder {
   }
   bool streamed() const { return stream_ != nullptr; }
   void drop_line(size_t line, const std::string& why);
+  /// The last line of a file that has no line end: dropped with one warning whether it parses
+  /// or not, since the file may end inside one of its numbers (a shortened number still
+  /// parses, as a wrong value). `why` is the parse failure, if there was one.
+  void drop_cut_off_line(size_t line, const std::string& why = {});
   void warn(size_t line, const std::string& what);
   void count_nan(size_t n) { rec_.stats.nan_fields += n; }
   void set_nominal_rate(double hz) { rec_.nominal_rate_hz = hz; }
@@ -95,6 +99,9 @@ struct TableSpec {
 /// first_data_line + 1... i.e. lines numbered <= header_lines are skipped).
 Result<Recording> read_table(std::string_view data, size_t header_lines, const TableSpec& spec,
                              RecordingBuilder& builder);
+
+/// The warning for a last line without line end; `why` is its parse failure, if any.
+std::string cut_off_line_message(const std::string& why = {});
 
 /// "empty file" error for 0 bytes (and whitespace only), "binary" for non-text data.
 std::optional<IoError> check_text(const std::string& path, std::string_view data,

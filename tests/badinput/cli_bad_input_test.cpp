@@ -266,4 +266,25 @@ TEST_F(BadInput, CutOffLastLineIsTrackedWithOneWarning) {
   EXPECT_EQ(files_in_out(), 3u) << "trajectory, steps and summary, no temporaries";
 }
 
+TEST_F(BadInput, LastLineCutInsideANumberIsDroppedWithOneWarning) {
+  // "0.0123" cut to "0.01": the row parses, so only the missing line end tells.
+  const std::string good = std::string(kHeader) + rows(400);
+  const auto p = write("cut_number.csv", good + "4.00,0,0,9.80665,0,0,0.01");
+  const CliRun r = track(p + " " + outputs());
+  EXPECT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(r.err_lines.size(), 1u) << r.err;
+  EXPECT_NE(r.err_lines[0].find("warning: " + p + ":402: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err_lines[0].find("no line end"), std::string::npos) << r.err;
+  EXPECT_NE(r.err_lines[0].find("not tracked"), std::string::npos) << r.err;
+  std::ifstream in(out("traj.csv"));
+  size_t rows_read = 0;
+  bool has_cut_row = false;
+  for (std::string line; std::getline(in, line);) {
+    ++rows_read;
+    if (line.rfind("4.0", 0) == 0) has_cut_row = true;
+  }
+  EXPECT_FALSE(has_cut_row) << "the cut row is not tracked";
+  EXPECT_EQ(rows_read, 401u) << "header and one pose per complete row";
+}
+
 }  // namespace

@@ -7,5 +7,6 @@ footnav_add_test(footnav_io_tests
   readers_test.cpp
   stream_recording_test.cpp
   real_recordings_test.cpp
+  cut_off_last_line_test.cpp
 )
 target_link_libraries(footnav_io_tests PRIVATE footnav::io)
