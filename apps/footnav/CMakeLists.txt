@@ -11,6 +11,7 @@ add_executable(footnav
   json_output.cpp
   reader_options.cpp
   serial_port.cpp
+  stream_decoder.cpp
 )
 target_link_libraries(footnav PRIVATE footnav::core footnav::pipeline footnav::io footnav::sim footnav::eval footnav::report
   CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,12 +1,14 @@
 // footnav simulate: a named walk through the simulator, written as a recording plus its truth.
 #include <fmt/core.h>
 
+#include <cstdio>
 #include <memory>
 #include <string>
 
 #include "commands.hpp"
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/io/footnav_csv.hpp"
+#include "footnav/io/raw_counts_csv.hpp"
 #include "footnav/io/truth_csv.hpp"
 #include "footnav/sim/simulate.hpp"
 #include "reader_options.hpp"
@@ -22,6 +24,7 @@ struct SimulateArgs {
   double duration_s = 60;
   double heading_deg = 0;
   std::string recording_path;
+  std::string format = "footnav-csv";  ///< or raw-counts-csv
   std::string truth_path;
   std::string strides_path;
   bool quiet = false;
@@ -68,7 +71,21 @@ int run_simulate(const SimulateArgs& a) {
     return 2;
   }
   const sim::Simulation& s = r.simulation;
-  if (auto st = io::write_recording_csv(a.recording_path, s.samples, s.rate_hz); !st.ok()) {
+  if (a.format == "raw-counts-csv") {
+    // The counts at the chips' configured ranges: what the board would have sent.
+    io::RawCountsConfig config;
+    const bool ok = core::mpu6050::accel_range_from_g(sensor.accel.full_scale_g, &config.accel) &&
+                    core::mpu6050::gyro_range_from_dps(sensor.gyro.full_scale_dps, &config.gyro) &&
+                    core::hmc5883l::gain_from_lsb_per_gauss(sensor.mag.gain_lsb_per_gauss, &config.mag_gain);
+    if (!ok) {
+      print_error("the sensor model's ranges are not the chips' settings, expected MPU-6050 and HMC5883L ranges");
+      return 2;
+    }
+    if (auto st = io::write_raw_counts_csv(a.recording_path, s.samples, config, s.rate_hz); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  } else if (auto st = io::write_recording_csv(a.recording_path, s.samples, s.rate_hz); !st.ok()) {
     print_error(st.error().to_string());
     return 1;
   }
@@ -89,13 +106,15 @@ int run_simulate(const SimulateArgs& a) {
     }
   }
   if (!a.quiet) {
+    // With the recording on standard output the report goes to standard error.
+    std::FILE* out = a.recording_path == "-" ? stderr : stdout;
     const double duration = s.truth.empty() ? 0 : s.truth.back().t_s;
-    fmt::print("{}: {} samples at {:.2f} Hz, {:.1f} s, {} strides, seed {}{}\n", s.scenario,
+    fmt::print(out, "{}: {} samples at {:.2f} Hz, {:.1f} s, {} strides, seed {}{}\n", s.scenario,
                s.samples.size(), s.rate_hz, duration, s.strides.size(), s.seed,
                a.ideal ? ", ideal sensors" : "");
     const auto& d = s.diagnostics;
     if (d.accel_saturated + d.gyro_saturated + d.mag_overflow > 0)
-      fmt::print("saturated: {} accelerometer, {} gyroscope samples; {} magnetometer overflows\n",
+      fmt::print(out, "saturated: {} accelerometer, {} gyroscope samples; {} magnetometer overflows\n",
                  d.accel_saturated, d.gyro_saturated, d.mag_overflow);
   }
   return 0;
@@ -120,7 +139,12 @@ void add_simulate(CLI::App& app, int* status) {
   cmd->add_option("--heading", args->heading_deg,
                   "Initial heading, deg from east, counter-clockwise")
       ->capture_default_str();
-  cmd->add_option("-o,--output", args->recording_path, "Recording CSV (footnav-csv)")->required();
+  cmd->add_option("-o,--output", args->recording_path, "Recording file ('-': standard output)")->required();
+  cmd->add_option("--format", args->format,
+                  "Recording format: footnav-csv (SI units) or raw-counts-csv (the chips' counts, "
+                  "as the board sends them)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"footnav-csv", "raw-counts-csv"}));
   cmd->add_option("--truth", args->truth_path,
                   "Truth CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,qw,qx,qy,qz,stance,stride");
   cmd->add_option("--strides", args->strides_path, "Strides CSV: one row per stride of the foot");

@@ -1,8 +1,8 @@
 // footnav stream: live tracking of a device's raw counts (docs/stream.md).
 //
-// Reads lines of the raw counts format (docs/formats.md) from a serial port or standard
-// input as they come, pushes each sample through a causal core tracker and writes JSON
-// lines on standard output: a step as soon as it is final (the tracker's one-step latency),
+// Reads lines of the raw counts format or footnav's own CSV (docs/formats.md; which one is
+// decided from the first lines or given) from a serial port or standard input as they come,
+// pushes each sample through a causal core tracker and writes JSON lines on standard output: a step as soon as it is final (the tracker's one-step latency),
 // the current position once per second of the device's clock, a timeout when the device
 // falls silent, and a summary at end of input or SIGINT. Memory is fixed: one line buffer,
 // one tracker.
@@ -23,6 +23,7 @@
 
 #include "commands.hpp"
 #include "footnav/io/raw_counts_csv.hpp"
+#include "stream_decoder.hpp"
 #include "footnav/pipeline/methods.hpp"
 #include "footnav/pipeline/summary_json.hpp"
 #include "footnav/pipeline/track.hpp"
@@ -40,6 +41,7 @@ extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
 struct StreamArgs {
   std::string input;   // "-" for standard input
   std::string device;  // serial port
+  std::string input_format = "auto";
   int baud = 115200;
   std::string method;
   double timeout_s = 2.0;
@@ -51,6 +53,10 @@ struct StreamArgs {
 };
 
 using Clock = std::chrono::steady_clock;
+
+/// Lines at the start that do not parse, with none that does, before the stream gives up:
+/// the input is not of the format (a wrong baud rate, another program's output).
+constexpr uint64_t kMaxUnparsedAtStart = 20;
 
 nlohmann::json vec_json(const core::Vec3& v) {
   return nlohmann::json::array({double(v.x), double(v.y), double(v.z)});
@@ -129,6 +135,11 @@ int run_stream(const StreamArgs& a) {
     std::fprintf(stderr, "footnav stream: the input is '-' (standard input) or --device PATH\n");
     return 2;
   }
+  StreamFormat format = StreamFormat::automatic;
+  if (!parse_stream_format(a.input_format, &format)) {
+    std::fprintf(stderr, "footnav stream: --input-format must be auto, footnav-csv or raw-counts-csv\n");
+    return 2;
+  }
   io::RawCountsConfig config;
   if (a.accel_fs_g != 0 && !core::mpu6050::accel_range_from_g(a.accel_fs_g, &config.accel)) {
     std::fprintf(stderr, "footnav stream: --accel-fs-g must be 2, 4, 8 or 16\n");
@@ -182,10 +193,13 @@ int run_stream(const StreamArgs& a) {
   ::sigaction(SIGTERM, &sa, &old_term);
 
   const std::unique_ptr<pipeline::MethodTracker> tracker = method->make(options);
-  io::RawCountsParser parser(config);
+  StreamDecoder decoder(format, config);
+  const std::string source = a.device.empty() ? std::string("standard input") : a.device;
   LineAssembler lines;
   ClockGate gate(a.max_jump_s);
-  uint64_t samples = 0, bad_lines = 0, timeouts = 0, steps = 0;
+  uint64_t samples = 0, bad_lines = 0, timeouts = 0, steps = 0, cut_off_lines = 0;
+  uint64_t unparsed_at_start = 0, given_up_line = 0;
+  bool any_good = false;  // a header or a sample: the input is of the format
   double first_t_s = 0, last_t_s = 0, next_position_t_s = 0, distance_2d_m = 0;
   core::Pose last_pose;
   bool last_final = true;
@@ -231,13 +245,28 @@ int run_stream(const StreamArgs& a) {
           std::floor(s.t_s / a.position_interval_s + 1) * a.position_interval_s;
     }
   };
+  auto on_unparsed = [&] {
+    if (!any_good && given_up_line == 0 && ++unparsed_at_start >= kMaxUnparsedAtStart)
+      given_up_line = lines.lines();
+  };
   auto on_line = [&](std::string_view line) {
+    if (given_up_line != 0) return;
     core::ImuSample s;
-    const char* reason = nullptr;
-    if (parser.parse(line, &s, &reason) == io::RawLineKind::sample)
-      gate.push(s, on_sample);
-    else if (reason != nullptr)
-      ++bad_lines;
+    switch (decoder.parse(line, &s)) {
+      case StreamDecoder::Kind::sample:
+        any_good = true;
+        gate.push(s, on_sample);
+        break;
+      case StreamDecoder::Kind::header:
+        any_good = true;
+        break;
+      case StreamDecoder::Kind::bad:
+        ++bad_lines;
+        on_unparsed();
+        break;
+      case StreamDecoder::Kind::other:
+        break;
+    }
   };
 
   const char* end = "eof";
@@ -283,9 +312,29 @@ int run_stream(const StreamArgs& a) {
       silent = false;
     }
     last_byte = now;
-    lines.feed(buf, size_t(n), on_line);
+    lines.feed(buf, size_t(n), on_line, on_unparsed);
+    if (given_up_line != 0) {
+      end = "bad_input";
+      break;
+    }
   }
-  lines.finish(on_line);
+  if (given_up_line != 0) {
+    std::string message = source + ":" + std::to_string(given_up_line) + ": " +
+                          std::to_string(unparsed_at_start) +
+                          " lines at the start that do not parse and none that does, expected " +
+                          decoder.expected();
+    if (*decoder.reason() != '\0') message += std::string(" (the last: ") + decoder.reason() + ")";
+    std::fprintf(stderr, "footnav stream: %s\n", message.c_str());
+  } else if (lines.pending_is_data()) {
+    // The input ended inside a line: it may be cut inside a number that still parses.
+    ++cut_off_lines;
+    std::fprintf(stderr,
+                 "footnav stream: warning: %s:%llu: no line end after the last line (cut off?): its "
+                 "sample is not tracked\n",
+                 source.c_str(), static_cast<unsigned long long>(lines.lines() + 1));
+  } else {
+    lines.finish(on_line, on_unparsed);
+  }
   on_step(tracker->finish());  // the last step, if it waited for its stance to end
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);
@@ -294,6 +343,7 @@ int run_stream(const StreamArgs& a) {
   const LineDrops& d = lines.drops();
   emit({{"type", "summary"},
         {"end", end},
+        {"format", stream_format_name(decoder.format())},
         {"samples", samples},
         {"steps", steps},
         {"duration_s", samples > 0 ? last_t_s - first_t_s : 0.0},
@@ -301,19 +351,20 @@ int run_stream(const StreamArgs& a) {
         {"final", last_final},
         {"distance_2d_m", distance_2d_m},
         {"dropped",
-         {{"lines", d.binary_lines + d.overlong_lines + bad_lines},
+         {{"lines", d.binary_lines + d.overlong_lines + bad_lines + cut_off_lines},
           {"binary_lines", d.binary_lines},
           {"overlong_lines", d.overlong_lines},
           {"bad_lines", bad_lines},
+          {"cut_off_lines", cut_off_lines},
           {"bytes", d.bytes},
           {"out_of_order_samples", gate.dropped()}}},
         {"clock_restarts", gate.clock_restarts()},
-        {"saturated_samples", parser.saturated_samples()},
-        {"mag_overflows", parser.mag_overflows()},
+        {"saturated_samples", decoder.raw().saturated_samples()},
+        {"mag_overflows", decoder.raw().mag_overflows()},
         {"timeouts", timeouts},
         {"faults", pipeline::faults_json(tracker->faults())},
         {"max_rss_kb", max_rss_kb()}});
-  return std::strcmp(end, "error") == 0 ? 1 : 0;
+  return std::strcmp(end, "error") == 0 || std::strcmp(end, "bad_input") == 0 ? 1 : 0;
 }
 
 }  // namespace
@@ -321,8 +372,11 @@ int run_stream(const StreamArgs& a) {
 void add_stream(CLI::App& app, int* status) {
   auto args = std::make_shared<StreamArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "stream", "Track a device live: raw counts lines from a serial port or standard input, one JSON line per step");
+      "stream", "Track a device live: raw counts or footnav CSV lines from a serial port or standard input, one JSON line per step");
   cmd->add_option("input", args->input, "'-' to read standard input");
+  cmd->add_option("--input-format", args->input_format,
+                  "auto (from the first lines), footnav-csv or raw-counts-csv")
+      ->capture_default_str();
   cmd->add_option("--device", args->device, "Serial port, e.g. /dev/ttyUSB0");
   cmd->add_option("--baud", args->baud, "Serial rate (bit/s)")
       ->capture_default_str()

@@ -2,6 +2,7 @@
 add_library(footnav_io STATIC
   atomic_file.cpp
   footnav_csv.cpp
+  footnav_csv_lines.cpp
   gaitmap_csv.cpp
   generic_csv.cpp
   mat_precheck.cpp

@@ -64,6 +64,13 @@ Result<AtomicFileWriter> AtomicFileWriter::open(const std::string& path) {
   return AtomicFileWriter(path, std::string(name.data()), fd);
 }
 
+Result<AtomicFileWriter> AtomicFileWriter::standard_output() {
+  // A copy of the descriptor: commit() closes it, standard output stays open.
+  const int fd = ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 0);
+  if (fd < 0) return IoError{"standard output", 0, 0, "cannot write: " + errno_text(errno)};
+  return AtomicFileWriter("standard output", std::string(), fd);
+}
+
 AtomicFileWriter::AtomicFileWriter(std::string path, std::string temp_path, int fd)
     : path_(std::move(path)),
       temp_path_(std::move(temp_path)),

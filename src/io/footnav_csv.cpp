@@ -4,15 +4,14 @@
 #include <array>
 
 #include "footnav/io/atomic_file.hpp"
+#include "footnav/io/footnav_csv_lines.hpp"
 #include "table_reader.hpp"
 
 namespace footnav::io {
 
 namespace {
 
-constexpr std::array<std::string_view, 10> kColumns = {
-    "t_s",          "accel_x_mps2", "accel_y_mps2", "accel_z_mps2", "gyro_x_radps",
-    "gyro_y_radps", "gyro_z_radps", "mag_x_uT",     "mag_y_uT",     "mag_z_uT"};
+constexpr const auto& kColumns = kFootnavCsvColumns;
 
 constexpr std::string_view kHeaderHint =
     "a header line 't_s,accel_x_mps2,accel_y_mps2,accel_z_mps2,gyro_x_radps,gyro_y_radps,"
@@ -85,7 +84,7 @@ Result<Recording> read_footnav_csv(const std::string& path, const SampleChunkFn*
 
 Status write_recording_csv(const std::string& path, const std::vector<core::ImuSample>& samples,
                            double nominal_rate_hz) {
-  auto opened = AtomicFileWriter::open(path);
+  auto opened = path == "-" ? AtomicFileWriter::standard_output() : AtomicFileWriter::open(path);
   if (!opened) return opened.error();
   AtomicFileWriter& w = opened.value();
   bool has_mag = false;

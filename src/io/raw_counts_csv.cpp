@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "footnav/core/math/conventions.hpp"
+#include "footnav/io/atomic_file.hpp"
 #include "table_reader.hpp"
 #include "text_scan.hpp"
 
@@ -256,6 +257,25 @@ std::string raw_counts_metadata_line(const RawCountsConfig& config, double nomin
   if (nominal_rate_hz > 0)
     len += std::snprintf(buf + len, sizeof buf - size_t(len), " nominal_rate_hz=%.9g", nominal_rate_hz);
   return std::string(buf, size_t(len));
+}
+
+Status write_raw_counts_csv(const std::string& path, const std::vector<core::ImuSample>& samples,
+                            const RawCountsConfig& config, double nominal_rate_hz) {
+  auto opened = path == "-" ? AtomicFileWriter::standard_output() : AtomicFileWriter::open(path);
+  if (!opened) return opened.error();
+  AtomicFileWriter& w = opened.value();
+  bool has_mag = false;
+  for (const auto& s : samples) has_mag = has_mag || s.has_mag;
+  w.write("# footnav raw counts csv/1\n");
+  w.write(raw_counts_metadata_line(config, nominal_rate_hz));
+  w.put('\n');
+  w.write(has_mag ? kRawCountsHeader : kRawCountsHeaderNoMag);
+  w.put('\n');
+  for (const auto& s : samples) {
+    w.write(format_raw_counts_line(s, config, has_mag));
+    w.put('\n');
+  }
+  return w.commit();
 }
 
 Result<Recording> read_raw_counts_csv(const std::string& path) { return read_raw_counts_csv(path, nullptr); }

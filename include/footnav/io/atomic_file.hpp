@@ -21,6 +21,9 @@ class AtomicFileWriter {
   /// Creates the temporary next to path. Fails when path is a folder or its folder is not
   /// writable. An existing device or pipe (/dev/null, /dev/full) is written in place instead.
   static Result<AtomicFileWriter> open(const std::string& path);
+  /// Standard output, written in place (a pipe or a terminal has no all-or-nothing; a
+  /// redirection to a file is the shell's). Messages name it "standard output".
+  static Result<AtomicFileWriter> standard_output();
 
   AtomicFileWriter(AtomicFileWriter&& other) noexcept;
   AtomicFileWriter& operator=(AtomicFileWriter&& other) noexcept;

@@ -21,7 +21,8 @@ Result<Recording> read_footnav_csv(const std::string& path, const SampleChunkFn*
 
 /// Writes samples as a footnav CSV through a temporary file (all or nothing). The
 /// magnetometer columns are written when any sample has_mag; others get "nan" there.
-/// nominal_rate_hz > 0 is stored as "# nominal_rate_hz=..." metadata.
+/// nominal_rate_hz > 0 is stored as "# nominal_rate_hz=..." metadata. Path "-" is standard
+/// output (written as it goes).
 Status write_recording_csv(const std::string& path, const std::vector<core::ImuSample>& samples,
                            double nominal_rate_hz = 0);
 

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "footnav/core/sensors/hmc5883l.hpp"
 #include "footnav/core/sensors/mpu6050.hpp"
@@ -97,6 +98,12 @@ std::string format_raw_counts_line(const core::ImuSample& s, const RawCountsConf
 
 /// The metadata line that names `config` and the rate (no '\n').
 std::string raw_counts_metadata_line(const RawCountsConfig& config, double nominal_rate_hz = 0);
+
+/// Writes samples as a raw counts recording: the format line, the settings and the rate,
+/// the header, then one line per sample (format_raw_counts_line), what a board would send.
+/// Through a temporary file (all or nothing); path "-" is standard output.
+Status write_raw_counts_csv(const std::string& path, const std::vector<core::ImuSample>& samples,
+                            const RawCountsConfig& config, double nominal_rate_hz = 0);
 
 /// Reads a whole raw counts recording ("raw-counts-csv").
 Result<Recording> read_raw_counts_csv(const std::string& path);
