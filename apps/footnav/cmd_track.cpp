@@ -11,8 +11,10 @@
 #include "footnav/pipeline/track.hpp"
 #include "footnav/io/read_ahead.hpp"
 #include "footnav/io/atomic_file.hpp"
+#include "footnav/io/utc_time.hpp"
 #include "footnav/report/plots.hpp"
 #include "json_output.hpp"
+#include "map_output.hpp"
 #include "reader_options.hpp"
 
 namespace footnav::app {
@@ -26,6 +28,10 @@ struct TrackArgs {
   std::string summary_path;
   std::string plot_path;
   std::string mag_cal_path;
+  std::string geojson_path;
+  std::string gpx_path;
+  std::string origin_text;      ///< LAT,LON[,NORTH_DEG]
+  std::string start_time_text;  ///< UTC of the recording's t = 0 s
   std::string method;
   bool smooth = false;
   bool no_mag = false;
@@ -43,18 +49,40 @@ class OutputSink : public pipeline::TrackSink {
   std::optional<io::TrajectoryCsvWriter> trajectory;
   std::optional<io::StepsCsvWriter> steps;
   pipeline::TrackResult* keep = nullptr;
+  std::optional<MapCollector> map;
 
   void pose(uint64_t, const core::Pose& p) override {
     if (trajectory) trajectory->add(p);
     if (keep != nullptr) keep->poses.push_back(p);
+    if (map) map->pose(p);
   }
   void step(const core::StepEvent& s) override {
     if (steps) steps->add(s);
     if (keep != nullptr) keep->steps.push_back(s);
+    if (map) map->step(s);
   }
 };
 
 int run_track(const TrackArgs& a) {
+  // The map options first: a bad one must not cost a whole tracking run.
+  io::MapOrigin origin;
+  double start_utc_s = 0;
+  const bool maps = !a.geojson_path.empty() || !a.gpx_path.empty();
+  if (maps && a.origin_text.empty()) {
+    print_error("--geojson and --gpx need --origin LAT,LON[,NORTH_DEG]: where the walk started, in degrees");
+    return 2;
+  }
+  if (!a.origin_text.empty()) {
+    std::string error;
+    if (!io::parse_map_origin(a.origin_text, &origin, &error)) {
+      print_error(error);
+      return 2;
+    }
+  }
+  if (!a.start_time_text.empty() && !io::parse_utc_time(a.start_time_text, &start_utc_s)) {
+    print_error("--start-time '" + a.start_time_text + "': expected a UTC time YYYY-MM-DDTHH:MM:SS[.fff]Z");
+    return 2;
+  }
   pipeline::TrackOptions options;
   if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options)) return 1;
   if (!apply_settings(a.sets, &options)) return 2;
@@ -82,6 +110,7 @@ int run_track(const TrackArgs& a) {
     }
     sink.steps.emplace(std::move(w.value()));
   }
+  if (maps) sink.map.emplace();
   pipeline::StreamTracker tracker(options, &sink);
   if (!tracker.error().empty()) {
     print_error(tracker.error());
@@ -123,6 +152,8 @@ int run_track(const TrackArgs& a) {
       return 1;
     }
   }
+  if (maps && !write_maps(sink.map->finish(a.input, start_utc_s), origin, a.geojson_path, a.gpx_path))
+    return 1;
   if (!a.plot_path.empty()) {
     kept.summary = summary_figures;
     auto w = io::AtomicFileWriter::open(a.plot_path);
@@ -169,6 +200,14 @@ void add_track(CLI::App& app, int* status) {
   cmd->add_option("--summary", args->summary_path, "Summary JSON");
   cmd->add_option("--plot", args->plot_path,
                   "SVG plot: top view with the steps, and the height profile with the floors");
+  cmd->add_option("--geojson", args->geojson_path,
+                  "GeoJSON map (RFC 7946): the track as a LineString and a Point per step; needs --origin");
+  cmd->add_option("--gpx", args->gpx_path, "GPX 1.1 map: a track and a waypoint per step; needs --origin");
+  cmd->add_option("--origin", args->origin_text,
+                  "LAT,LON[,NORTH_DEG]: WGS84 degrees of the start, and the bearing of the track's +y axis "
+                  "(deg clockwise from north, default 0: x east, y north)");
+  cmd->add_option("--start-time", args->start_time_text,
+                  "UTC of the recording's t = 0 s for the map times, YYYY-MM-DDTHH:MM:SSZ (default 1970-01-01T00:00:00Z)");
   cmd->add_option("--mag-cal", args->mag_cal_path, "Magnetometer calibration JSON (footnav calibrate-mag)");
   add_method_option(cmd, &args->method);
   cmd->add_flag("--list-methods", args->list_methods, "Print every method (name<TAB>description), the default first")

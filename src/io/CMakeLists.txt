@@ -4,6 +4,9 @@ add_library(footnav_io STATIC
   footnav_csv.cpp
   footnav_csv_lines.cpp
   gaitmap_csv.cpp
+  geo.cpp
+  geojson_writer.cpp
+  gpx_writer.cpp
   generic_csv.cpp
   mat_precheck.cpp
   microstrain_csv.cpp
@@ -17,6 +20,7 @@ add_library(footnav_io STATIC
   text_scan.cpp
   trajectory_csv.cpp
   truth_csv.cpp
+  utc_time.cpp
   xio_csv.cpp
   xsens_txt.cpp
 )

@@ -8,5 +8,6 @@ footnav_add_test(footnav_io_tests
   stream_recording_test.cpp
   real_recordings_test.cpp
   cut_off_last_line_test.cpp
+  geo_test.cpp
 )
 target_link_libraries(footnav_io_tests PRIVATE footnav::io)
