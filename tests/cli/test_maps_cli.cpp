@@ -3,6 +3,7 @@
 // files must parse (JSON, XML), and a bad --origin is one line and a non-zero exit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -237,6 +238,35 @@ TEST_F(MapsCli, BadOriginIsOneLineAndNoFile) {
                                     " --origin 48,11 --start-time yesterday", dir_);
   EXPECT_NE(time.status, 0);
   EXPECT_NE(time.output.find("--start-time"), std::string::npos) << time.output;
+}
+
+TEST(MapsCliFloors, StepsCountFloorsFromTheStartAndNoneOnTheStairs) {
+  // paper-4: up two flights to the floor above, a lap there, and back down the same way.
+  const fs::path d = scratch_dir("maps_floors");
+  const std::string rec = (d / "walk.csv").string(), map = (d / "walk.geojson").string();
+  ASSERT_EQ(run_footnav("simulate --scenario paper-4 --seed 1 -q -o " + rec, d).status, 0);
+  const auto r = run_footnav("track " + rec + " -q --geojson " + map + " --origin 48.137,11.575", d);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(map);
+  const json doc = json::parse(in);
+  std::string floors;  // one character per step: its floor, or '.' on the stairs
+  for (const json& f : doc["features"]) {
+    if (f["geometry"]["type"] != "Point") continue;
+    const json& fl = f["properties"]["floor"];
+    floors += fl.is_null() ? '.' : char('0' + fl.get<int>());
+  }
+  ASSERT_EQ(floors.size(), 110u) << floors;
+  EXPECT_EQ(floors.front(), '0') << floors;
+  EXPECT_EQ(floors.back(), '0') << floors;
+  EXPECT_GT(std::count(floors.begin(), floors.end(), '1'), 60) << floors;
+  EXPECT_GT(std::count(floors.begin(), floors.end(), '.'), 10) << floors;  // 48 risers
+  EXPECT_EQ(floors.find_first_not_of("01."), std::string::npos) << floors;
+  // Up once and down once: 0... then stairs, 1..., stairs, 0...
+  std::string runs;
+  for (const char c : floors)
+    if (runs.empty() || runs.back() != c) runs += c;
+  EXPECT_EQ(runs, "0.1.0") << floors;
+  fs::remove_all(d);
 }
 
 }  // namespace
