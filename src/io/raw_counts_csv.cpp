@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "footnav/core/math/conventions.hpp"
+#include "footnav/io/atomic_file.hpp"
 #include "table_reader.hpp"
 #include "text_scan.hpp"
 
@@ -258,6 +259,25 @@ std::string raw_counts_metadata_line(const RawCountsConfig& config, double nomin
   return std::string(buf, size_t(len));
 }
 
+Status write_raw_counts_csv(const std::string& path, const std::vector<core::ImuSample>& samples,
+                            const RawCountsConfig& config, double nominal_rate_hz) {
+  auto opened = path == "-" ? AtomicFileWriter::standard_output() : AtomicFileWriter::open(path);
+  if (!opened) return opened.error();
+  AtomicFileWriter& w = opened.value();
+  bool has_mag = false;
+  for (const auto& s : samples) has_mag = has_mag || s.has_mag;
+  w.write("# footnav raw counts csv/1\n");
+  w.write(raw_counts_metadata_line(config, nominal_rate_hz));
+  w.put('\n');
+  w.write(has_mag ? kRawCountsHeader : kRawCountsHeaderNoMag);
+  w.put('\n');
+  for (const auto& s : samples) {
+    w.write(format_raw_counts_line(s, config, has_mag));
+    w.put('\n');
+  }
+  return w.commit();
+}
+
 Result<Recording> read_raw_counts_csv(const std::string& path) { return read_raw_counts_csv(path, nullptr); }
 
 Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunkFn* stream) {
@@ -278,6 +298,11 @@ Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunk
     size_t column = 0;
     switch (parser.parse(line.text, &s, &reason, &column)) {
       case RawLineKind::sample:
+        // Without a line end the line may be cut inside its last count, which still parses.
+        if (!line.terminated) {
+          builder.drop_cut_off_line(line.number);
+          break;
+        }
         if (auto e = builder.add(s, line.number, 1)) return *e;
         builder.maybe_flush(line.text.data());
         any_mag_column = any_mag_column || parser.has_mag_columns();
@@ -285,7 +310,7 @@ Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunk
       case RawLineKind::bad:
         // A board cut off mid-write leaves a partial last line: keep what came before.
         if (!line.terminated) {
-          builder.drop_line(line.number, std::string(reason) + " (last line, cut off?)");
+          builder.drop_cut_off_line(line.number, reason);
           break;
         }
         return IoError{path, line.number, column, reason};
