@@ -23,6 +23,7 @@ pybind11_add_module(footnav_python MODULE
   src/settings.cpp
   src/results.cpp
   src/stream.cpp
+  src/manifest.cpp
 )
 set_target_properties(footnav_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${FOOTNAV_PY_PACKAGE})

@@ -107,6 +107,10 @@ def evaluate(manifest_path: str, method: str = "eskf", *, jobs: int = 0) -> dict
 def default_settings(method: str = "eskf") -> dict[str, Union[float, bool, str, None]]:
     """Every setting keyword of `method` with its default."""
 
+def _read_manifest(path: str) -> list[dict[str, Any]]:
+    """A manifest's recordings as `footnav eval` reads them: id, path (resolved), format, sensor
+    (or None), truth (the kinds)."""
+
 class Tracker:
     """Streaming tracker: push samples as they arrive; steps are returned as they end."""
 

@@ -13,6 +13,7 @@
 #include "footnav/eval/run_manifest.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "footnav/pipeline/track.hpp"
+#include "manifest.hpp"
 #include "results.hpp"
 #include "settings.hpp"
 #include "stream.hpp"
@@ -206,4 +207,5 @@ returns the document of `footnav eval --manifest PATH --json`: {"method", "recor
   m.def("default_settings", &default_settings, py::arg("method") = pipeline::default_method(),
         "Every setting keyword `method` accepts, with its default (units in the names).");
   register_tracker(m);
+  register_manifest(m);
 }
