@@ -85,3 +85,17 @@ def test_read_matches_cli_sample_count(data_dir, footnav_bin, tmp_path):
     assert rec.t.ndim == 1 and np.all(np.diff(rec.t) >= 0)
     # At rest the specific force is about +g.
     assert 9.0 < np.linalg.norm(rec.accel[:50].mean(axis=0)) < 10.6
+
+
+def test_default_method_is_the_cli_default(data_dir, footnav_bin, tmp_path):
+    # Neither side names a method: footnav.track and `footnav track` must pick the same one.
+    path = recording(data_dir, "xio-gait-tracking/short_walk.csv")
+    out = tmp_path / "sum.json"
+    subprocess.run([footnav_bin, "track", path, "--summary", str(out), "-q"], check=True,
+                   capture_output=True, timeout=120)
+    doc = json.loads(out.read_text())
+    rec = footnav.read(path)
+    res = footnav.track(rec.t, rec.accel, rec.gyro, rec.mag)
+    assert res.method == res.summary["method"] == doc["method"] == footnav.DEFAULT_METHOD
+    assert footnav.Tracker().method == footnav.DEFAULT_METHOD
+    assert res.summary == {k: v for k, v in doc.items() if k not in ("input", "smoother_bytes")}
