@@ -31,7 +31,8 @@ target_link_libraries(footnav_python PRIVATE footnav::core footnav::pipeline foo
   Python3::NumPy)
 
 # The pure-Python part of the package, copied beside the compiled module.
-set(FOOTNAV_PY_FILES footnav/__init__.py footnav/_core.pyi footnav/py.typed)
+set(FOOTNAV_PY_FILES footnav/__init__.py footnav/_core.pyi footnav/py.typed
+  footnav/_cohort.py footnav/_recordings.py footnav/_track_one.py footnav/_tables.py footnav/_files.py)
 foreach(f IN LISTS FOOTNAV_PY_FILES)
   configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/${f} COPYONLY)
 endforeach()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages footnav builds with, only those that are missing (the Python
-# module's too: pybind11, numpy and pytest for Debian's python3, see docs/python.md).
+# module's too, for Debian's python3: pybind11, numpy and pytest; Dask, distributed and pandas
+# for footnav.cohort; see docs/python.md).
 # Usage: scripts/install-deps.sh [--cross] [--browser] [extra-package ...]
 #   --cross: also the Cortex-M3 tools (cross compiler, newlib, qemu) of `make size` and
 #   `make firmware-test`, and socat for driving `footnav stream` by hand.
@@ -19,7 +20,8 @@ while [ $# -gt 0 ]; do
 done
 packages=(build-essential cmake pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev
   libcli11-dev libmatio-dev libgtest-dev libgmock-dev libbenchmark-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest "${cross[@]}" "${browser[@]}" "$@")
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-dask python3-distributed python3-pandas "${cross[@]}" "${browser[@]}" "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

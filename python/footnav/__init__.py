@@ -8,6 +8,8 @@ body frame to the world (q_b_to_w); the accelerometer reads specific force (+g u
     res = footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, method="eskf")
     res.position          # (N, 3) m, ENU
     res.steps["p_end_w"]  # (K, 3) m, where each step ended
+
+    strides, summaries, _ = footnav.cohort("manifest.json")  # many recordings, with Dask
 """
 
 from ._core import (
@@ -25,8 +27,10 @@ from ._core import (
     read,
     track,
 )
+from ._cohort import Cohort, cohort
 
 __all__ = [
+    "Cohort",
     "DEFAULT_METHOD",
     "FORMATS",
     "METHODS",
@@ -34,6 +38,7 @@ __all__ = [
     "Recording",
     "Tracker",
     "TrackResult",
+    "cohort",
     "default_settings",
     "evaluate",
     "method_descriptions",
