@@ -63,6 +63,17 @@ if(FOOTNAV_BUILD_TESTS)
   set_tests_properties(python_pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};FOOTNAV_DATA_DEFAULT=${_footnav_data};FOOTNAV_BIN_BUILT=$<TARGET_FILE:footnav>;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 300)
+  # `pip install` into a fresh venv from a copy of the tree, against this build's CLI. It
+  # compiles the module and CLI again (two jobs; ccache when installed): PROCESSORS tells
+  # ctest -j. Not in sanitizer builds: the wheel is a Release build whatever this one is.
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_test(NAME python_pip_install
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.py
+        --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/pip_install
+        --cli $<TARGET_FILE:footnav> --data ${_footnav_data})
+    set_tests_properties(python_pip_install PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1800
+      ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")
+  endif()
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
     # An instrumented module in an uninstrumented interpreter: the ASan runtime must be loaded
     # first, and libstdc++ with it (else its exception interceptor finds no __cxa_throw).

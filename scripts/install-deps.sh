@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages footnav builds with, only those that are missing (the Python
-# module's too, for Debian's python3: pybind11, numpy and pytest; Dask, distributed and pandas
-# for footnav.cohort; see docs/python.md).
+# module's too, for Debian's python3: pybind11, numpy and pytest; venv, setuptools, wheel and
+# build for `pip install .` and its test, with ccache, which that build uses, for its reruns;
+# Dask, distributed and pandas for footnav.cohort; see docs/python.md).
 # Usage: scripts/install-deps.sh [--cross] [--browser] [extra-package ...]
 #   --cross: also the Cortex-M3 tools (cross compiler, newlib, qemu) of `make size` and
 #   `make firmware-test`, and socat for driving `footnav stream` by hand.
@@ -21,6 +22,7 @@ done
 packages=(build-essential cmake pkg-config libeigen3-dev libfmt-dev nlohmann-json3-dev
   libcli11-dev libmatio-dev libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-venv python3-setuptools python3-wheel python3-pybind11 python3-build ccache
   python3-dask python3-distributed python3-pandas "${cross[@]}" "${browser[@]}" "$@")
 missing=()
 for p in "${packages[@]}"; do
