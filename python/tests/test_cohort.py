@@ -12,45 +12,39 @@ import footnav
 pd = pytest.importorskip("pandas", reason="python3-pandas (scripts/install-deps.sh)")
 distributed = pytest.importorskip("distributed", reason="python3-distributed (scripts/install-deps.sh)")
 
-SUBSET = 10  # the manifest's first recordings: a rule, so the subset follows the manifest
-
 
 @pytest.fixture(scope="module")
-def subset_manifest(data_dir, tmp_path_factory):
-    """The first SUBSET recordings of the shared manifest, paths made absolute."""
-    src = data_dir / "manifest.json"
-    if not src.is_file():
-        pytest.skip(f"{src} is absent")
-    doc = json.loads(src.read_text())
-    doc["recordings"] = doc["recordings"][:SUBSET]
-    for r in doc["recordings"]:
+def manifest(data_dir):
+    """The shared manifest, whole (its 69 recordings track in about a second), and its entries."""
+    path = data_dir / "manifest.json"
+    if not path.is_file():
+        pytest.skip(f"{path} is absent")
+    entries = json.loads(path.read_text())["recordings"]
+    for r in entries:
         r["path"] = str(data_dir / r["path"])
-        for t in r.get("truth", []):
-            if "path" in t:
-                t["path"] = str(data_dir / t["path"])
-    out = tmp_path_factory.mktemp("cohort") / "manifest.json"
-    out.write_text(json.dumps(doc))
-    return out, doc["recordings"]
+    return path, entries
 
 
 @pytest.fixture(scope="module")
-def serial(subset_manifest):
-    return footnav.cohort(subset_manifest[0], scheduler="sync")
+def serial(manifest, tmp_path_factory):
+    """One recording after the other in this thread, the tables also written as CSV."""
+    out = tmp_path_factory.mktemp("serial")
+    return footnav.cohort(manifest[0], scheduler="sync", out_dir=out, file_format="csv")
 
 
-def test_cluster_gives_the_serial_tables(subset_manifest, serial):
+def test_cluster_gives_the_serial_tables(manifest, serial):
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, distributed.Client(cluster) as client:
-        clustered = footnav.cohort(subset_manifest[0], client=client)
-    threads = footnav.cohort(subset_manifest[0])  # the default: this machine's threads
+        clustered = footnav.cohort(manifest[0], client=client)
+    threads = footnav.cohort(manifest[0])  # the default: this machine's threads
     for other in (clustered, threads):
         pd.testing.assert_frame_equal(other.strides, serial.strides, check_exact=True)
         pd.testing.assert_frame_equal(other.summaries, serial.summaries, check_exact=True)
-    assert clustered.files is None
+    assert clustered.files is None and threads.files is None
 
 
-def test_tables_follow_the_manifest(subset_manifest, serial):
-    entries = subset_manifest[1]
+def test_tables_follow_the_manifest(manifest, serial):
+    entries = manifest[1]
     s, st = serial.summaries, serial.strides
     assert list(s["recording_id"]) == [r["id"] for r in entries]
     assert list(st["recording_id"].unique()) == [r["id"] for r in entries if any(st["recording_id"] == r["id"])]
@@ -70,9 +64,14 @@ def test_tables_follow_the_manifest(subset_manifest, serial):
     assert s.loc[~closed, "return_error_2d_m"].isna().all()
 
 
-def test_rows_are_what_track_gives(subset_manifest, serial):
-    for entry in subset_manifest[1][:3]:
-        rec = footnav.read(entry["path"], entry["format"])
+def test_rows_are_what_track_gives(manifest, serial):
+    # The first recording of each format: every reader the manifest uses.
+    firsts = {}
+    for entry in manifest[1]:
+        firsts.setdefault(entry["format"], entry)
+    assert len(firsts) >= 3
+    for entry in firsts.values():
+        rec = footnav.read(entry["path"], entry["format"], entry.get("sensor"))
         res = footnav.track(rec.t, rec.accel, rec.gyro, rec.mag)
         row = serial.summaries.set_index("recording_id").loc[entry["id"]]
         assert row["method"] == footnav.DEFAULT_METHOD == res.summary["method"]
@@ -103,9 +102,9 @@ def test_paths_are_read_as_the_cli_reads_them(data_dir):
         assert steps == footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, method="paper").summary["steps"]
 
 
-def test_dicts_without_pandas(subset_manifest, serial, monkeypatch):
+def test_dicts_without_pandas(manifest, serial, monkeypatch, tmp_path):
     monkeypatch.setattr(footnav._tables, "pd", None)
-    c = footnav.cohort(subset_manifest[0], scheduler="sync")
+    c = footnav.cohort(manifest[0], scheduler="sync", out_dir=tmp_path, file_format="csv")
     for table, frame in ((c.strides, serial.strides), (c.summaries, serial.summaries)):
         assert isinstance(table, dict) and list(table) == list(frame.columns)
         for k, v in table.items():
@@ -114,21 +113,18 @@ def test_dicts_without_pandas(subset_manifest, serial, monkeypatch):
                 assert np.array_equal(v, frame[k].to_numpy(), equal_nan=True), k
             else:
                 assert list(v) == list(frame[k]), k
+    # Written without pandas, the files say what pandas writes.
+    for a, b in zip(serial.files, c.files):
+        assert open(a).read() == open(b).read(), b
     with pytest.raises(ValueError, match="needs pandas"):
-        footnav.cohort(subset_manifest[0], scheduler="sync", frames=True)
+        footnav.cohort(manifest[0], scheduler="sync", frames=True)
 
 
-def test_csv_files_read_back(subset_manifest, serial, tmp_path):
-    c = footnav.cohort(subset_manifest[0], scheduler="sync", out_dir=tmp_path / "pd", file_format="csv")
-    assert [os.path.basename(f) for f in c.files] == ["strides.csv", "summaries.csv"]
-    for f, frame in zip(c.files, (serial.strides, serial.summaries)):
+def test_csv_files_read_back(serial):
+    assert [os.path.basename(f) for f in serial.files] == ["strides.csv", "summaries.csv"]
+    for f, frame in zip(serial.files, (serial.strides, serial.summaries)):
         back = pd.read_csv(f, float_precision="round_trip", keep_default_na=False, na_values=[""])
         pd.testing.assert_frame_equal(back, frame, check_exact=True, check_dtype=False)
-    # Without pandas the files say the same.
-    d = footnav.cohort(subset_manifest[0], scheduler="sync", out_dir=tmp_path / "np", file_format="csv",
-                       frames=False)
-    for a, b in zip(c.files, d.files):
-        assert open(a).read() == open(b).read(), b
 
 
 @pytest.mark.parametrize("call,message", [
