@@ -11,10 +11,15 @@ def recording_entries(recordings):
     of recording paths. closed_loop says whether the return error is a figure of merit: from the
     manifest's truth, and True for plain files (which carry no truth to say otherwise)."""
     if isinstance(recordings, (str, os.PathLike)):
+        try:
+            manifest = _core._read_manifest(os.fspath(recordings))
+        except ValueError as e:
+            # One path is read as a manifest: say so, for whoever meant a single recording.
+            raise ValueError(f"recordings (a manifest, or a list of recording paths): {e}") from None
         return [
             {"id": r["id"], "path": r["path"], "format": r["format"], "sensor": r["sensor"],
              "closed_loop": "closed_loop" in r["truth"]}
-            for r in _core._read_manifest(os.fspath(recordings))
+            for r in manifest
         ]
     try:
         paths = [os.fspath(p) for p in recordings]

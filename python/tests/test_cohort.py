@@ -130,6 +130,7 @@ def test_csv_files_read_back(serial):
 @pytest.mark.parametrize("call,message", [
     (lambda d: footnav.cohort(str(d / "no-such-manifest.json")), "no-such-manifest.json"),
     (lambda d: footnav.cohort([]), "recordings: the list is empty"),
+    (lambda d: footnav.cohort(__file__), r"recordings \(a manifest, or a list of recording paths\): .*not valid JSON"),
     (lambda d: footnav.cohort(["a.csv", "a.csv"]), "a.csv is listed twice"),
     (lambda d: footnav.cohort([str(d / "missing.csv")], scheduler="sync"), "missing.csv: no such file"),
     (lambda d: footnav.cohort(42), "a manifest path or a list"),
