@@ -23,6 +23,7 @@ pybind11_add_module(footnav_python MODULE
   src/settings.cpp
   src/results.cpp
   src/stream.cpp
+  src/manifest.cpp
 )
 set_target_properties(footnav_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${FOOTNAV_PY_PACKAGE})
@@ -30,7 +31,8 @@ target_link_libraries(footnav_python PRIVATE footnav::core footnav::pipeline foo
   Python3::NumPy)
 
 # The pure-Python part of the package, copied beside the compiled module.
-set(FOOTNAV_PY_FILES footnav/__init__.py footnav/_core.pyi footnav/py.typed)
+set(FOOTNAV_PY_FILES footnav/__init__.py footnav/_core.pyi footnav/py.typed
+  footnav/_cohort.py footnav/_recordings.py footnav/_track_one.py footnav/_tables.py footnav/_files.py)
 foreach(f IN LISTS FOOTNAV_PY_FILES)
   configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/${f} COPYONLY)
 endforeach()
@@ -61,6 +63,17 @@ if(FOOTNAV_BUILD_TESTS)
   set_tests_properties(python_pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};FOOTNAV_DATA_DEFAULT=${_footnav_data};FOOTNAV_BIN_BUILT=$<TARGET_FILE:footnav>;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 300)
+  # `pip install` into a fresh venv from a copy of the tree, against this build's CLI. It
+  # compiles the module and CLI again (two jobs; ccache when installed): PROCESSORS tells
+  # ctest -j. Not in sanitizer builds: the wheel is a Release build whatever this one is.
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_test(NAME python_pip_install
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_install.py
+        --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/pip_install
+        --cli $<TARGET_FILE:footnav> --data ${_footnav_data})
+    set_tests_properties(python_pip_install PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1800
+      ENVIRONMENT "CMAKE_BUILD_PARALLEL_LEVEL=2")
+  endif()
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
     # An instrumented module in an uninstrumented interpreter: the ASan runtime must be loaded
     # first, and libstdc++ with it (else its exception interceptor finds no __cxa_throw).
