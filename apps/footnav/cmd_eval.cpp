@@ -82,8 +82,10 @@ int run_against_sim_truth(const EvalArgs& a) {
   // The trajectory CSV carries the step counter: stance k is where it first reaches k.
   const std::vector<core::Vec3> stances = eval::stance_positions(poses.value());
   const uint32_t steps = stances.empty() ? 0 : uint32_t(stances.size() - 1);
-  const eval::SimTruthErrors e =
+  eval::SimTruthErrors e =
       eval::sim_truth_errors(eval::from_poses(poses.value()), stances, steps, truth, strides_true);
+  e.heading_drift_deg = eval::heading_drift_deg(poses.value().front().q_b_to_w, poses.value().back().q_b_to_w,
+                                                rows.value().front().q_b_to_w, rows.value().back().q_b_to_w);
 
   fmt::print("{:<22} {:>10}\n", "metric", "value");
   for (const auto& [name, v] : eval::to_metric_list(e)) {

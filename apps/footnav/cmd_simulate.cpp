@@ -128,7 +128,7 @@ void add_simulate(CLI::App& app, int* status) {
       "simulate", "Simulate a walk: MPU-6050 + HMC5883L recording and its truth");
   cmd->add_option("--scenario", args->scenario,
                   "Walk: paper-1..paper-5, stand-still, straight, rectangle, stairs-up, "
-                  "stairs-down, out-and-back, mag-calibration")
+                  "stairs-down, out-and-back, long-walk (30 min), mag-calibration")
       ->required();
   cmd->add_option("--seed", args->seed, "Seed of the sensor errors")->capture_default_str();
   cmd->add_option("--rate", args->rate_hz, "Sample rate, Hz (100 to 1000; 166.67 = 6 ms)")

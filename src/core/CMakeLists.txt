@@ -9,6 +9,7 @@ add_library(footnav_core
   sensors/mag_calibration.cpp
   sensors/mpu6050.cpp
   sensors/tilt_compass.cpp
+  sensors/walk_mag_calibration.cpp
   # stance detectors
   detectors/gait_detector.cpp
   detectors/sliding_range.cpp
@@ -25,6 +26,7 @@ add_library(footnav_core
   eskf/eskf.cpp
   eskf/eskf_tracker.cpp
   eskf/rolling_pivot.cpp
+  eskf/mag_heading.cpp
 )
 add_library(footnav::core ALIAS footnav_core)
 set_target_properties(footnav_core PROPERTIES EXPORT_NAME core OUTPUT_NAME footnav_core)

@@ -1,5 +1,7 @@
 #include "footnav/eval/sim_truth.hpp"
 
+#include "footnav/core/math/conventions.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -45,7 +47,7 @@ SimTruthErrors sim_truth_errors(const Trajectory& estimate, const std::vector<co
 }
 
 MetricList to_metric_list(const SimTruthErrors& e) {
-  return {{"return_x_m", e.return_x_m},
+  MetricList list = {{"return_x_m", e.return_x_m},
           {"return_y_m", e.return_y_m},
           {"return_2d_m", e.return_2d_m},
           {"return_z_m", e.return_z_m},
@@ -54,6 +56,15 @@ MetricList to_metric_list(const SimTruthErrors& e) {
           {"position_rmse_3d_m", e.position_rmse_3d_m},
           {"steps_detected", double(e.steps_detected)},
           {"strides_true", double(e.strides_true)}};
+  if (!std::isnan(e.heading_drift_deg)) list.emplace_back("heading_drift_deg", e.heading_drift_deg);
+  return list;
+}
+
+double heading_drift_deg(const core::Quat& estimate_first, const core::Quat& estimate_last,
+                         const core::Quat& truth_first, const core::Quat& truth_last) {
+  const double est = estimate_last.to_euler().yaw - estimate_first.to_euler().yaw;
+  const double truth = truth_last.to_euler().yaw - truth_first.to_euler().yaw;
+  return double(core::wrap_angle(core::real(est - truth))) / double(core::kDegToRad);
 }
 
 }  // namespace footnav::eval

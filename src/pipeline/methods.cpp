@@ -61,12 +61,28 @@ std::unique_ptr<MethodTracker> make_paper_adaptive(const TrackOptions& o) {
   s.adaptive_stance = true;
   return std::make_unique<PaperMethod>(s);
 }
-std::unique_ptr<MethodTracker> make_eskf(const TrackOptions& o) { return std::make_unique<EskfMethod>(o.eskf); }
+core::EskfTrackerSettings eskf_settings(const TrackOptions& o) {
+  core::EskfTrackerSettings s = o.eskf;
+  s.use_magnetometer = o.use_magnetometer && s.use_magnetometer;
+  if (o.mag_calibration) {
+    s.has_mag_calibration = true;
+    s.mag_calibration = *o.mag_calibration;
+  }
+  return s;
+}
+
+std::unique_ptr<MethodTracker> make_eskf(const TrackOptions& o) { return std::make_unique<EskfMethod>(eskf_settings(o)); }
 
 template <core::ZeroVelocityStatistic kStatistic>
 std::unique_ptr<MethodTracker> make_eskf_statistic(const TrackOptions& o) {
-  core::EskfTrackerSettings s = o.eskf;
+  core::EskfTrackerSettings s = eskf_settings(o);
   s.detector.statistic = kStatistic;
+  return std::make_unique<EskfMethod>(s);
+}
+
+std::unique_ptr<MethodTracker> make_eskf_compass(const TrackOptions& o) {
+  core::EskfTrackerSettings s = eskf_settings(o);
+  s.use_magnetometer = o.use_magnetometer;
   return std::make_unique<EskfMethod>(s);
 }
 
@@ -76,6 +92,10 @@ const std::vector<MethodInfo> kMethods = {
      false, make_eskf},
     {"eskf-smooth", "the ESKF, Rauch-Tung-Striebel smoothed over the whole recording (offline)",
      SettingsKind::kEskf, true, make_eskf},
+    {"eskf-compass",
+     "the ESKF with compass heading updates in steady, undisturbed stances, calibrated from the walk "
+     "unless --mag-cal is given",
+     SettingsKind::kEskf, false, make_eskf_compass},
     {"paper-adaptive", "the paper's chain with the adaptive stance detector instead of Eq. (9-11)",
      SettingsKind::kPaper, false, make_paper_adaptive},
     {"paper", "Zheng & Peng (2016) as published: AHRS, heading fusion, C1||C2 gait, Eq. (12, 13)",

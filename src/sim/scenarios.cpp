@@ -12,9 +12,9 @@ namespace {
 constexpr double kPi = core::kPi;
 constexpr double kStand_s = 2.5;  // s, standing at the start and at the end of every walk
 
-constexpr std::array<const char*, 12> kNames = {
-    "paper-1",  "paper-2",   "paper-3",   "paper-4",     "paper-5",      "stand-still",
-    "straight", "rectangle", "stairs-up", "stairs-down", "out-and-back", "mag-calibration"};
+constexpr std::array<const char*, 13> kNames = {
+    "paper-1",     "paper-2",      "paper-3",         "paper-4",  "paper-5",   "stand-still", "straight",
+    "rectangle",   "stairs-up",    "stairs-down",     "out-and-back", "long-walk", "mag-calibration"};
 
 // A plan whose stride period fits the paper's duration: (time - stands) / steps.
 WalkPlan paper_base(double duration_s, uint32_t steps) {
@@ -112,11 +112,31 @@ std::optional<WalkPlan> scenario_plan(std::string_view name, const ScenarioOptio
   } else if (name == "out-and-back") {  // 10 m out, turn round, back
     p.return_to_start = true;
     p.stand(3).straight(9, 10).turn(kPi, 3, 0.25).straight(9, 10).stand(3);
+  } else if (name == "long-walk") {
+    p = long_walk_plan();
   } else {
     return std::nullopt;  // unknown, or mag-calibration (not a walk)
   }
   p.initial_heading_rad = options.initial_heading_rad;
   return p;
+}
+
+WalkPlan long_walk_plan() {
+  // One lap: 18 m east, 9 m north, 18 m west, 9 m south, left corners, a short stand: about
+  // 62 s at the default gait; 29 laps and the stands make 30 min.
+  constexpr double kQuarter = kPi / 2;
+  WalkPlan plan;
+  plan.return_to_start = true;
+  plan.stand(3);
+  for (int i = 0; i < 29; ++i) {
+    plan.straight(13, 18).turn(kQuarter, 1, 0.6).straight(6, 9).turn(kQuarter, 1, 0.6);
+    plan.straight(13, 18).turn(kQuarter, 1, 0.6).straight(6, 9).turn(kQuarter, 1, 0.6).stand(2);
+  }
+  plan.stand(3);
+  // A radiator at one corner and a steel door half way along the far side.
+  plan.mag_disturbances.push_back({core::Vec3{18.6, 0.6, 0.5}, 0.5, 1.5, core::Vec3{10, -6, 8}});
+  plan.mag_disturbances.push_back({core::Vec3{9, 10.2, 1.0}, 0.6, 2.0, core::Vec3{-12, 8, -5}});
+  return plan;
 }
 
 WalkPlan rectangle_laps_plan(double duration_s) {

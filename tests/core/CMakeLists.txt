@@ -19,5 +19,5 @@ footnav_add_test(footnav_core_alloc_tests test_no_allocation.cpp)
 target_link_libraries(footnav_core_alloc_tests PRIVATE footnav::core)
 
 # The error-state Kalman filter, the zero-velocity detectors and their tracker.
-footnav_add_test(footnav_eskf_tests test_eskf.cpp)
+footnav_add_test(footnav_eskf_tests test_eskf.cpp test_compass.cpp)
 target_link_libraries(footnav_eskf_tests PRIVATE footnav::core footnav::sim)

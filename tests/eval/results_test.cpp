@@ -37,8 +37,8 @@ TEST(Results, JsonShape) {
   EXPECT_TRUE(doc["recordings"][2]["metrics"].is_object());
   // Every fault counter, for every recording and method alike.
   for (const auto& rec : doc["recordings"]) {
-    EXPECT_EQ(rec["faults"].size(), 10u);
-    for (const char* k : {"nonfinite_samples", "gaps", "attitude_resets", "rejected_updates"})
+    EXPECT_EQ(rec["faults"].size(), 11u);
+    for (const char* k : {"nonfinite_samples", "gaps", "attitude_resets", "rejected_updates", "disturbed_mag"})
       EXPECT_TRUE(rec["faults"].contains(k)) << k;
   }
   EXPECT_EQ(doc["recordings"][3]["faults"]["gaps"], 2);

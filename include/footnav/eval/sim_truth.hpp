@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "footnav/eval/metrics.hpp"
@@ -19,7 +20,14 @@ struct SimTruthErrors {
   double position_rmse_3d_m = 0;
   uint32_t steps_detected = 0;
   uint32_t strides_true = 0;
+  /// The estimate's change of heading from its first to its last sample minus the truth's
+  /// (yaw of Z-Y-X Euler angles, wrapped to +-180): the heading drift, whatever frame each
+  /// starts in. deg; NaN unless set by heading_drift_deg().
+  double heading_drift_deg = std::numeric_limits<double>::quiet_NaN();
 };
+
+double heading_drift_deg(const core::Quat& estimate_first, const core::Quat& estimate_last,
+                         const core::Quat& truth_first, const core::Quat& truth_last);
 
 /// `stances` as from stance_positions(); `strides_true` as from the truth's stride column.
 SimTruthErrors sim_truth_errors(const Trajectory& estimate, const std::vector<core::Vec3>& stances,

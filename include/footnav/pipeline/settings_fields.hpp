@@ -91,7 +91,8 @@ void visit(core::PaperTrackerSettings& s, V&& v) {
   v("mag_dip_tolerance_rad", s.mag_dip_tolerance_rad);
 }
 
-/// The same for the ESKF methods.
+/// The same for the ESKF methods; its mag_calibration is TrackOptions' (see make_eskf), and
+/// use_magnetometer is and-ed with TrackOptions' (the command line's --no-mag).
 template <class V>
 void visit(core::EskfTrackerSettings& s, V&& v) {
   v("filter_accel_noise_density", s.filter.accel_noise_density);
@@ -120,6 +121,20 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("use_yaw_rate_update", s.use_yaw_rate_update);
   v("yaw_rate_std_rad_s", s.yaw_rate_std_rad_s);
   v("yaw_rate_gate", s.yaw_rate_gate);
+  v("use_magnetometer", s.use_magnetometer);
+  v("mag_heading_std_rad", s.mag.heading_std_rad);
+  v("mag_min_stance_s", s.mag.min_stance_s);
+  v("mag_max_strength_spread", s.mag.max_strength_spread);
+  v("mag_max_dip_spread_rad", s.mag.max_dip_spread_rad);
+  v("mag_strength_tolerance", s.mag.strength_tolerance);
+  v("mag_dip_tolerance_rad", s.mag.dip_tolerance_rad);
+  v("mag_reference_follow", s.mag.reference_follow);
+  v("mag_gate_sigma", s.mag.gate_sigma);
+  v("mag_calibrate_from_walk", s.mag_calibrate_from_walk);
+  v("walk_mag_outlier_gate", s.walk_mag.outlier_gate);
+  v("walk_mag_circle_prior_stances", s.walk_mag.circle_prior_stances);
+  v("walk_mag_circle_prior_fraction", s.walk_mag.circle_prior_fraction);
+  v("walk_mag_max_residual", s.walk_mag.max_residual);
   v("use_level_aid", s.use_level_aid);
   v("level_step_max_m", s.level_step_max_m);
   v("level_height_std_m", s.level_height_std_m);

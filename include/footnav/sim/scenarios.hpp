@@ -27,6 +27,10 @@ bool scenario_exists(std::string_view name);
 /// The plan of a walking scenario; nullopt for an unknown name or "mag-calibration".
 std::optional<WalkPlan> scenario_plan(std::string_view name, const ScenarioOptions& options = {});
 
+/// "long-walk": 30 min of laps of an 18 x 9 m corridor loop, past two iron disturbances (a
+/// corner radiator, a steel door): where a gyro-only heading drifts and the compass must hold.
+WalkPlan long_walk_plan();
+
 /// A long walk for benchmarks and soak runs: laps of an 8 x 5 m rectangle (24 strides of
 /// 1.35 s and a 2 s stand per lap, about 34 s) after a 3 s stand, as many as fill duration_s.
 WalkPlan rectangle_laps_plan(double duration_s);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "footnav/core/math/conventions.hpp"
+#include "footnav/core/sensors/tilt_compass.hpp"
 
 namespace footnav::core {
 
@@ -20,7 +21,7 @@ Quat attitude_from_gravity(const Vec3& accel_mean_b) {
 
 EskfTracker::EskfTracker(const EskfTrackerSettings& settings)
     : settings_(settings), filter_(settings.filter), detector_(settings.detector), pivot_(settings.pivot),
-      gate_(settings.gate) {
+      mag_aid_(settings.mag), walk_mag_(settings.walk_mag), gate_(settings.gate) {
   reset();
 }
 
@@ -28,7 +29,13 @@ void EskfTracker::reset() {
   filter_.reset(Quat::identity(), Vec3{});
   detector_.reset();
   pivot_.reset();
+  mag_aid_.reset();
+  walk_mag_.reset();
   diag_ = EskfTrackerDiagnostics{};
+  diag_.mag_calibrated = settings_.has_mag_calibration || !settings_.mag_calibrate_from_walk;
+  walk_cal_ = LevelledMagCalibration{};
+  stance_h_lev_ = reference_h_lev_ = Vec3{};
+  stance_h_lev_n_ = reference_h_lev_n_ = 0;
   faults_ = TrackerFaults{};
   gate_.reset();
   init_accel_sum_ = init_gyro_sum_ = Vec3{};
@@ -66,7 +73,9 @@ void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s,
   const real scale = st.reference_dt_s / (dt_s > real(1e-6) ? dt_s : real(1e-6));
   const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   const real vv = st.zupt_velocity_std_mps * st.zupt_velocity_std_mps * scale;
-  if (zd.statistic >= st.zupt_threshold_ratio * zd.threshold) {
+  const bool quiet = zd.statistic < st.zupt_threshold_ratio * zd.threshold;
+  if (st.use_magnetometer) mag_sample(s, dt_s, quiet);
+  if (!quiet) {
     ++diag_.stance_without_zupt;
   } else {
     const real v_before_sq = filter_.v_w().squared_norm();
@@ -122,6 +131,82 @@ void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s,
         ++faults_.rejected_updates;
       }
     }
+  }
+}
+
+void EskfTracker::mag_sample(const ImuSample& s, real dt_s, bool quiet_stance) {
+  if (!s.has_mag || !quiet_stance) return;
+  const Quat& q = filter_.q_b_to_w();
+  if (settings_.has_mag_calibration) {
+    mag_aid_.add(q.rotate(settings_.mag_calibration.apply(s.mag_b)), dt_s);
+    return;
+  }
+  // Levelled by roll and pitch (paper Eq. 4): the frame the walk's calibration lives in.
+  const Euler e = q.to_euler();
+  const Vec3 h_lev = level_magnetic_field(s.mag_b, e.roll, e.pitch);
+  if (settings_.mag_calibrate_from_walk) walk_mag_.add(h_lev, e.yaw);
+  stance_h_lev_ += h_lev;
+  ++stance_h_lev_n_;
+  if (!diag_.mag_calibrated) return;
+  const Vec3 c = settings_.mag_calibrate_from_walk ? walk_cal_.apply(h_lev) : h_lev;
+  const real cy = std::cos(e.yaw), sy = std::sin(e.yaw);
+  mag_aid_.add(Vec3{cy * c.x - sy * c.y, sy * c.x + cy * c.y, c.z}, dt_s);
+}
+
+void EskfTracker::mag_stance_end(double t_s) {
+  const Vec3 stance_h_lev = stance_h_lev_n_ > 0 ? stance_h_lev_ / real(stance_h_lev_n_) : Vec3{};
+  const bool stance_has_field = stance_h_lev_n_ > 0;
+  stance_h_lev_ = Vec3{};
+  stance_h_lev_n_ = 0;
+  if (!settings_.has_mag_calibration && settings_.mag_calibrate_from_walk) {
+    const WalkMagSolution& sol = walk_mag_.end_stance();
+    diag_.walk_mag = sol.quality;
+    if (sol.solved && sol.quality.ok) {
+      if (diag_.mag_calibrated && reference_h_lev_n_ > 0) {
+        // The reference heading is the field's under the calibration in use: it moves with it.
+        const Vec3 ref = reference_h_lev_ / real(reference_h_lev_n_);
+        const Vec3 before = walk_cal_.apply(ref), after = sol.calibration.apply(ref);
+        mag_aid_.shift_reference(std::atan2(after.y, after.x) - std::atan2(before.y, before.x));
+      }
+      if (!diag_.mag_calibrated) diag_.walk_mag_ready_s = t_s;
+      walk_cal_ = sol.calibration;
+      diag_.mag_calibrated = true;
+    }
+  }
+  const MagHeadingMeasurement m = mag_aid_.end_stance();
+  diag_.mag = mag_aid_.diagnostics();
+  mag_aid_.begin_stance();
+  if (m.verdict == MagStance::kLearning && stance_has_field) {
+    reference_h_lev_ += stance_h_lev;
+    ++reference_h_lev_n_;
+  }
+  if (m.verdict == MagStance::kUnsteady || m.verdict == MagStance::kDisturbed) ++faults_.disturbed_mag;
+  if (m.verdict != MagStance::kHeading) return;
+  // h = the horizontal angle of Exp(dtheta) u, u the field in the world frame:
+  // d h / d dtheta = [-u_z u_x, -u_z u_y, u_x^2 + u_y^2] / (u_x^2 + u_y^2).
+  const Vec3& u = m.field_w;
+  const real n2 = u.x * u.x + u.y * u.y;
+  if (!(n2 > 0)) return;
+  EskfVector h;
+  h.a[kEskfTheta + 0][0] = -u.z * u.x / n2;
+  h.a[kEskfTheta + 1][0] = -u.z * u.y / n2;
+  h.a[kEskfTheta + 2][0] = 1;
+  const real residual = wrap_angle(m.reference_rad - m.heading_rad);
+  const real var = settings_.mag.heading_std_rad * settings_.mag.heading_std_rad;
+  // The innovation's variance h P h^T + R, for the gate.
+  const EskfMatrix& P = filter_.covariance();
+  real hph = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) hph += h.a[kEskfTheta + i][0] * P.a[kEskfTheta + i][kEskfTheta + j] * h.a[kEskfTheta + j][0];
+  const real gate = settings_.mag.gate_sigma;
+  if (residual * residual > gate * gate * (hph + var)) {
+    ++faults_.disturbed_mag;
+    return;
+  }
+  if (filter_.update_scalar(h, residual, var)) {
+    ++diag_.mag_heading_updates;
+  } else {
+    ++faults_.rejected_updates;
   }
 }
 
@@ -188,6 +273,7 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
       step_first_sample_ = index;
       vz_max_ = vz_min_ = 0;
       level_ref_z_m_ = filter_.p_w().z;  // the stance just left is the next step's reference
+      if (settings_.use_magnetometer) mag_stance_end(s.t_s);
       if (settings_.use_rolling_contact) {
         pivot_.solve();
         diag_.pivot_height_m = pivot_.height_m();

@@ -2,37 +2,11 @@
 
 #include <cmath>
 
+#include "footnav/core/math/linear_solve.hpp"
+
 namespace footnav::core {
 
 namespace {
-
-/// Solves the n x n system in place by Gaussian elimination with partial pivoting.
-template <int N>
-bool solve_linear(double a[N][N], double b[N], double x[N]) {
-  for (int col = 0; col < N; ++col) {
-    int piv = col;
-    for (int r = col + 1; r < N; ++r)
-      if (std::fabs(a[r][col]) > std::fabs(a[piv][col])) piv = r;
-    if (!(std::fabs(a[piv][col]) > 1e-12)) return false;
-    if (piv != col) {
-      for (int k = 0; k < N; ++k) {
-        const double t = a[col][k]; a[col][k] = a[piv][k]; a[piv][k] = t;
-      }
-      const double t = b[col]; b[col] = b[piv]; b[piv] = t;
-    }
-    for (int r = col + 1; r < N; ++r) {
-      const double f = a[r][col] / a[col][col];
-      for (int k = col; k < N; ++k) a[r][k] -= f * a[col][k];
-      b[r] -= f * b[col];
-    }
-  }
-  for (int r = N - 1; r >= 0; --r) {
-    double s = b[r];
-    for (int k = r + 1; k < N; ++k) s -= a[r][k] * x[k];
-    x[r] = s / a[r][r];
-  }
-  return true;
-}
 
 /// Eigen-decomposition of a symmetric 3x3 matrix by Jacobi rotations: a = V diag(d) V^T.
 void symmetric_eigen(const double a_in[3][3], double d[3], double v[3][3]) {

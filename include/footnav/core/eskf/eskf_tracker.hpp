@@ -14,7 +14,10 @@
 #include <cstdint>
 
 #include "footnav/core/eskf/eskf.hpp"
+#include "footnav/core/eskf/mag_heading.hpp"
 #include "footnav/core/eskf/rolling_pivot.hpp"
+#include "footnav/core/sensors/mag_calibration.hpp"
+#include "footnav/core/sensors/walk_mag_calibration.hpp"
 #include "footnav/core/tracker/sample.hpp"
 #include "footnav/core/tracker/sample_gate.hpp"
 #include "footnav/core/tracker/tracker_output.hpp"
@@ -36,6 +39,12 @@ struct EskfTrackerSettings {
   bool use_yaw_rate_update = false;          ///< world-vertical rate = 0 in stance (off: the foot pivots in turns)
   real yaw_rate_std_rad_s = real(0.05);      ///< rad/s per sample at reference_dt_s
   real yaw_rate_gate = real(0.1);            ///< only where T < gate * threshold (mid-stance, no pivot)
+  bool use_magnetometer = false;             ///< compass heading updates in steady, undisturbed stances (mag_heading.hpp)
+  MagHeadingSettings mag;                    ///< when a stance's field is trusted
+  bool has_mag_calibration = false;          ///< mag_calibration given; else calibrated from the walk
+  bool mag_calibrate_from_walk = true;       ///< without a given calibration: false uses the readings as they are (maker-calibrated)
+  MagCalibration mag_calibration;            ///< applied to every reading when has_mag_calibration
+  WalkMagCalibrationSettings walk_mag;       ///< the calibration from the walk (walk_mag_calibration.hpp)
   bool use_level_aid = true;                 ///< height pseudo-measurement after level steps (paper Eq. 13 in spirit)
   real level_step_max_m = real(0.1);         ///< m: |height change| of a level step (a stair is >= 0.15 m)
   real level_height_std_m = real(0.01);      ///< m per sample at reference_dt_s
@@ -56,6 +65,11 @@ struct EskfTrackerDiagnostics {
   uint32_t level_aids = 0;    ///< height pseudo-measurements applied
   uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
   real pivot_height_m = 0;    ///< m: the sensor's height over the rolling contact, as estimated
+  uint32_t mag_heading_updates = 0;  ///< compass heading updates applied
+  bool mag_calibrated = false;       ///< a calibration is in use (given, or the walk's once good)
+  WalkMagQuality walk_mag;           ///< the calibration from the walk, as last solved
+  double walk_mag_ready_s = -1;      ///< s: when the walk's calibration passed its quality (-1: not yet)
+  MagHeadingDiagnostics mag;
   ZeroVelocityDiagnostics detector;
 };
 
@@ -78,11 +92,22 @@ class EskfTracker {
  private:
   void initialise();
   void stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s, bool first_stance_sample);
+  /// A stance sample's reading: into the walk's calibration, then into the stance's field.
+  void mag_sample(const ImuSample& s, real dt_s, bool quiet_stance);
+  /// At the end of a stance (t_s): its compass verdict and, when trusted, the heading update.
+  void mag_stance_end(double t_s);
 
   EskfTrackerSettings settings_;
   Eskf filter_;
   ZeroVelocityDetector detector_;
   RollingPivot pivot_;
+  MagHeadingAid mag_aid_;
+  WalkMagCalibrator walk_mag_;
+  LevelledMagCalibration walk_cal_;  ///< the walk's, in use once diag_.mag_calibrated
+  Vec3 stance_h_lev_;                ///< this stance's levelled readings, summed
+  uint32_t stance_h_lev_n_ = 0;
+  Vec3 reference_h_lev_;             ///< the reference stances' mean levelled readings, summed
+  uint32_t reference_h_lev_n_ = 0;
   EskfTrackerDiagnostics diag_;
   TrackerFaults faults_;
   SampleGate gate_;

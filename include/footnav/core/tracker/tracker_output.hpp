@@ -28,6 +28,7 @@ struct TrackerFaults {
   uint32_t saturated_samples = 0;     ///< at the full-scale range: used as they are
   uint32_t attitude_resets = 0;       ///< re-levelled from gravity after the attitude was lost
   uint32_t rejected_updates = 0;      ///< a filter update with a singular innovation: skipped
+  uint32_t disturbed_mag = 0;         ///< a stance's field unsteady, not the reference's, or off the heading gate: not used
 };
 
 /// Calls visit(name, count) for every counter of TrackerFaults, in order: the one list that
@@ -44,6 +45,7 @@ void visit_faults(const TrackerFaults& f, Visit&& visit) {
   visit("saturated_samples", f.saturated_samples);
   visit("attitude_resets", f.attitude_resets);
   visit("rejected_updates", f.rejected_updates);
+  visit("disturbed_mag", f.disturbed_mag);
 }
 
 /// Makes a swing's provisional poses final: replay `correction` (StepCorrector) on the poses of
