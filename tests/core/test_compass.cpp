@@ -31,7 +31,8 @@ std::pair<double, double> ellipse_errors(const WalkMagCalibrationSettings& setti
   WalkMagCalibrator cal(settings);
   for (int k = 0; k < 40; ++k) {
     const real yaw = real(k % 8) * kPi / 4 - kPi + real(0.1);
-    for (int i = 0; i < 10; ++i) cal.add(levelled_reading(yaw, real(1.08), real(0.04), real(0.93), real(-25), real(12)), yaw);
+    for (int i = 0; i < 10; ++i)
+      cal.add(levelled_reading(yaw, real(1.08), real(0.04), real(0.93), real(-25), real(12)), std::cos(yaw), std::sin(yaw));
     cal.end_stance();
   }
   const WalkMagSolution& sol = cal.solution();
@@ -70,7 +71,7 @@ TEST(WalkMagCalibration, MapsTheIronsEllipseBackOntoACircle) {
 TEST(WalkMagCalibration, RefusesTooFewHeadingsAndAFieldThatIsNoEllipse) {
   WalkMagCalibrator one_way;
   for (int k = 0; k < 40; ++k) {
-    one_way.add(levelled_reading(real(0.01) * k, 1, 0, 1, -25, 12), real(0.01) * k);
+    one_way.add(levelled_reading(real(0.01) * k, 1, 0, 1, -25, 12), std::cos(real(0.01) * k), std::sin(real(0.01) * k));
     one_way.end_stance();
   }
   EXPECT_FALSE(one_way.solution().quality.ok);
@@ -82,7 +83,7 @@ TEST(WalkMagCalibration, RefusesTooFewHeadingsAndAFieldThatIsNoEllipse) {
     const real yaw = real(k % 4) * kPi / 2 - kPi + real(0.2);
     const real f = real(1) + real(0.2) * std::sin(real(1.7) * k);
     Vec3 h = levelled_reading(yaw, f, 0, f, -25, 12);
-    disturbed.add(h, yaw);
+    disturbed.add(h, std::cos(yaw), std::sin(yaw));
     disturbed.end_stance();
   }
   EXPECT_FALSE(disturbed.solution().quality.ok);

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "footnav/core/math/conventions.hpp"
-#include "footnav/core/sensors/tilt_compass.hpp"
 
 namespace footnav::core {
 
@@ -141,15 +140,19 @@ void EskfTracker::mag_sample(const ImuSample& s, real dt_s, bool quiet_stance) {
     mag_aid_.add(q.rotate(settings_.mag_calibration.apply(s.mag_b)), dt_s);
     return;
   }
-  // Levelled by roll and pitch (paper Eq. 4): the frame the walk's calibration lives in.
-  const Euler e = q.to_euler();
-  const Vec3 h_lev = level_magnetic_field(s.mag_b, e.roll, e.pitch);
-  if (settings_.mag_calibrate_from_walk) walk_mag_.add(h_lev, e.yaw);
+  // Levelled by roll and pitch (paper Eq. 4): H_lev = Rz(-yaw) (R m), the frame the walk's
+  // calibration lives in; cos and sin of the yaw straight from R (yaw = atan2(R10, R00)).
+  const Mat3 r = q.to_matrix();
+  const Vec3 m_w = r * s.mag_b;
+  const real n = std::sqrt(r.m[0][0] * r.m[0][0] + r.m[1][0] * r.m[1][0]);
+  if (!(n > 0)) return;
+  const real cy = r.m[0][0] / n, sy = r.m[1][0] / n;
+  const Vec3 h_lev{cy * m_w.x + sy * m_w.y, -sy * m_w.x + cy * m_w.y, m_w.z};
+  if (settings_.mag_calibrate_from_walk) walk_mag_.add(h_lev, cy, sy);
   stance_h_lev_ += h_lev;
   ++stance_h_lev_n_;
   if (!diag_.mag_calibrated) return;
   const Vec3 c = settings_.mag_calibrate_from_walk ? walk_cal_.apply(h_lev) : h_lev;
-  const real cy = std::cos(e.yaw), sy = std::sin(e.yaw);
   mag_aid_.add(Vec3{cy * c.x - sy * c.y, sy * c.x + cy * c.y, c.z}, dt_s);
 }
 

@@ -85,6 +85,8 @@ class EskfTracker {
   const EskfTrackerSettings& settings() const { return settings_; }
   const Eskf& filter() const { return filter_; }
   const EskfTrackerDiagnostics& diagnostics() const { return diag_; }
+  /// The calibration found on the walk, in use once diagnostics().mag_calibrated.
+  const LevelledMagCalibration& walk_calibration() const { return walk_cal_; }
   const TrackerFaults& faults() const { return faults_; }
   uint32_t steps() const { return steps_; }
   uint64_t samples() const { return samples_; }

@@ -65,9 +65,9 @@ class WalkMagCalibrator {
   explicit WalkMagCalibrator(const WalkMagCalibrationSettings& settings = {}) : settings_(settings) { reset(); }
 
   void reset();
-  /// One quiet stance reading, levelled (H_lev), with the foot's heading. Non-finite readings
-  /// are ignored.
-  void add(const Vec3& h_lev, real yaw_rad);
+  /// One quiet stance reading, levelled (H_lev), with the foot's heading as (cos, sin).
+  /// Non-finite readings are ignored.
+  void add(const Vec3& h_lev, real cos_yaw, real sin_yaw);
   /// The stance is over: its mean joins the fit (or is left out as an outlier), which is solved
   /// again (a 5 x 5 system). Returns the solution.
   const WalkMagSolution& end_stance();
@@ -77,15 +77,15 @@ class WalkMagCalibrator {
   WalkMagSolution solve() const;
 
   WalkMagCalibrationSettings settings_;
-  double scale_ = 0;  ///< 1 / |first stance's level part|: the conic in units of the field
-  double ata_[5][5];
-  double atb_[5];
-  double btb_ = 0;
+  real scale_ = 0;  ///< 1 / |first stance's level part|: the conic in units of the field
+  real ata_[5][5];
+  real atb_[5];
+  real btb_ = 0;
   uint32_t n_ = 0;
   uint32_t outliers_ = 0;
   uint32_t sector_stances_[8];
   // This stance.
-  double sum_x_ = 0, sum_y_ = 0, sum_cos_ = 0, sum_sin_ = 0;
+  real sum_x_ = 0, sum_y_ = 0, sum_cos_ = 0, sum_sin_ = 0;
   uint32_t stance_n_ = 0;
   WalkMagSolution solution_;
 };
