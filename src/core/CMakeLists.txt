@@ -27,6 +27,7 @@ add_library(footnav_core
   eskf/eskf_tracker.cpp
   eskf/rolling_pivot.cpp
   eskf/mag_heading.cpp
+  eskf/dominant_directions.cpp
 )
 add_library(footnav::core ALIAS footnav_core)
 set_target_properties(footnav_core PROPERTIES EXPORT_NAME core OUTPUT_NAME footnav_core)

@@ -1,5 +1,6 @@
-// The compass of the ESKF: the calibration from a walk's stances (walk_mag_calibration.hpp),
-// the stance verdicts (mag_heading.hpp) and a 30-minute simulated walk, with and without it.
+// The ESKF's heading aids: the compass (the calibration from a walk's stances,
+// walk_mag_calibration.hpp; the stance verdicts, mag_heading.hpp; a 30-minute simulated walk with
+// and without it) and, without a magnetometer, the building's dominant directions.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <utility>
 
 #include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/eskf/dominant_directions.hpp"
 #include "footnav/core/eskf/mag_heading.hpp"
 #include "footnav/core/math/conventions.hpp"
 #include "footnav/core/sensors/mag_calibration.hpp"
@@ -187,6 +189,27 @@ TEST(CompassEskf, ThirtyMinutesOfWalkingKeepTheHeadingWhereTheGyroAloneLosesIt) 
   EXPECT_LE(worst_walk, 6.0);         // from the walk: what it reaches today (docs/eskf.md)
   EXPECT_GT(latest_cal_s, 0);         // every walk calibrated itself ...
   EXPECT_LE(latest_cal_s, 63);        // ... within its first minute (3 s standing, 60 s walking)
+}
+
+}  // namespace
+
+namespace {
+
+TEST(DominantDirections, StraightStepsAlongTheAxesGiveTheDriftAndTurnsNothing) {
+  DominantDirections dd;
+  real r = 0;
+  const auto step = [](real heading_rad) { return Vec3{real(0.7) * std::cos(heading_rad), real(0.7) * std::sin(heading_rad), 0}; };
+  EXPECT_FALSE(dd.step(step(real(0.30)), &r));  // the first step: nothing to compare with
+  EXPECT_FALSE(dd.step(step(real(0.31)), &r));  // straight: sets the axes at 0.31 rad
+  EXPECT_TRUE(dd.step(step(real(0.33)), &r));   // along them, 0.02 rad of drift
+  EXPECT_NEAR(r, real(-0.02), 1e-5);
+  EXPECT_FALSE(dd.step(step(real(1.1)), &r));   // turning: not straight
+  EXPECT_FALSE(dd.step(step(real(0.31) + kPi / 2 + real(0.05)), &r));  // 1.1 -> 1.93 rad: still turning
+  EXPECT_TRUE(dd.step(step(real(0.31) + kPi / 2 + real(0.04)), &r));  // the next axis, 0.04 rad off
+  EXPECT_NEAR(r, real(-0.04), 1e-5);
+  EXPECT_FALSE(dd.step(step(real(0.31) + kPi / 4), &r));              // between the axes: a turn
+  EXPECT_FALSE(dd.step(step(real(0.31) + kPi / 4 + real(0.01)), &r)); // straight but 45 deg off: no axis
+  EXPECT_FALSE(dd.step(Vec3{real(0.1), 0, 0}, &r));                    // a shuffle says nothing
 }
 
 }  // namespace

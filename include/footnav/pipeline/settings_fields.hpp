@@ -135,6 +135,11 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("walk_mag_circle_prior_stances", s.walk_mag.circle_prior_stances);
   v("walk_mag_circle_prior_fraction", s.walk_mag.circle_prior_fraction);
   v("walk_mag_max_residual", s.walk_mag.max_residual);
+  v("use_dominant_directions", s.use_dominant_directions);
+  v("dominant_capture_rad", s.dominant.capture_rad);
+  v("dominant_straight_rad", s.dominant.straight_rad);
+  v("dominant_min_step_m", s.dominant.min_step_m);
+  v("dominant_heading_std_rad", s.dominant.heading_std_rad);
   v("use_level_aid", s.use_level_aid);
   v("level_step_max_m", s.level_step_max_m);
   v("level_height_std_m", s.level_height_std_m);

@@ -20,7 +20,7 @@ Quat attitude_from_gravity(const Vec3& accel_mean_b) {
 
 EskfTracker::EskfTracker(const EskfTrackerSettings& settings)
     : settings_(settings), filter_(settings.filter), detector_(settings.detector), pivot_(settings.pivot),
-      mag_aid_(settings.mag), walk_mag_(settings.walk_mag), gate_(settings.gate) {
+      mag_aid_(settings.mag), dominant_(settings.dominant), walk_mag_(settings.walk_mag), gate_(settings.gate) {
   reset();
 }
 
@@ -29,6 +29,7 @@ void EskfTracker::reset() {
   detector_.reset();
   pivot_.reset();
   mag_aid_.reset();
+  dominant_.reset();
   walk_mag_.reset();
   diag_ = EskfTrackerDiagnostics{};
   diag_.mag_calibrated = settings_.has_mag_calibration || !settings_.mag_calibrate_from_walk;
@@ -322,6 +323,18 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
         e.vz_min_mps = vz_min_;
         const real dz = filter_.p_w().z - level_ref_z_m_;
         e.height_class = std::fabs(dz) < settings_.level_step_max_m ? 0 : (dz > 0 ? 1 : -1);
+      }
+    }
+    if (first_stance_sample && settings_.use_dominant_directions) {
+      // The step's direction error is the heading error it was integrated with: H = d/d dtheta_z.
+      real residual = 0;
+      if (dominant_.step(filter_.p_w() - step_start_w_, &residual)) {
+        const real sd = settings_.dominant.heading_std_rad;
+        if (filter_.update_state(kEskfTheta + 2, residual, sd * sd)) {
+          ++diag_.dominant_direction_updates;
+        } else {
+          ++faults_.rejected_updates;
+        }
       }
     }
     stance_updates(s, w_w, dt, first_stance_sample);

@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "footnav/core/eskf/eskf.hpp"
+#include "footnav/core/eskf/dominant_directions.hpp"
 #include "footnav/core/eskf/mag_heading.hpp"
 #include "footnav/core/eskf/rolling_pivot.hpp"
 #include "footnav/core/sensors/mag_calibration.hpp"
@@ -45,6 +46,8 @@ struct EskfTrackerSettings {
   bool mag_calibrate_from_walk = true;       ///< without a given calibration: false uses the readings as they are (maker-calibrated)
   MagCalibration mag_calibration;            ///< applied to every reading when has_mag_calibration
   WalkMagCalibrationSettings walk_mag;       ///< the calibration from the walk (walk_mag_calibration.hpp)
+  bool use_dominant_directions = false;      ///< heading from straight steps along a building's axes (dominant_directions.hpp)
+  DominantDirectionsSettings dominant;
   bool use_level_aid = true;                 ///< height pseudo-measurement after level steps (paper Eq. 13 in spirit)
   real level_step_max_m = real(0.1);         ///< m: |height change| of a level step (a stair is >= 0.15 m)
   real level_height_std_m = real(0.01);      ///< m per sample at reference_dt_s
@@ -66,6 +69,7 @@ struct EskfTrackerDiagnostics {
   uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
   real pivot_height_m = 0;    ///< m: the sensor's height over the rolling contact, as estimated
   uint32_t mag_heading_updates = 0;  ///< compass heading updates applied
+  uint32_t dominant_direction_updates = 0;  ///< heading updates from steps along a dominant direction
   bool mag_calibrated = false;       ///< a calibration is in use (given, or the walk's once good)
   WalkMagQuality walk_mag;           ///< the calibration from the walk, as last solved
   double walk_mag_ready_s = -1;      ///< s: when the walk's calibration passed its quality (-1: not yet)
@@ -104,6 +108,7 @@ class EskfTracker {
   ZeroVelocityDetector detector_;
   RollingPivot pivot_;
   MagHeadingAid mag_aid_;
+  DominantDirections dominant_;
   WalkMagCalibrator walk_mag_;
   LevelledMagCalibration walk_cal_;  ///< the walk's, in use once diag_.mag_calibrated
   Vec3 stance_h_lev_;                ///< this stance's levelled readings, summed
