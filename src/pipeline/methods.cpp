@@ -1,5 +1,7 @@
 #include "footnav/pipeline/methods.hpp"
 
+#include <cmath>
+
 #include "footnav/pipeline/track.hpp"
 
 namespace footnav::pipeline {
@@ -39,18 +41,61 @@ class PaperMethod final : public CoreMethod<core::PaperTracker> {
   }
   bool sample_diagnostics(const core::ImuSample& s, SampleDiagnostics* out) const override {
     const core::PaperTrackerDiagnostics& d = t_.diagnostics();
-    *out = {float(d.gyro_heading_rad),      float(d.compass_heading_rad),
-            float(d.fused_heading_rad),     float(d.gait.accel_sq_filtered),
-            float(d.gait.gyro_sq_filtered), t_.settings().use_magnetometer && s.has_mag && d.common.initialised};
+    out->gyro_heading_rad = float(d.gyro_heading_rad);
+    out->compass_heading_rad = float(d.compass_heading_rad);
+    out->fused_heading_rad = float(d.fused_heading_rad);
+    out->accel_sq_filtered = float(d.gait.accel_sq_filtered);
+    out->gyro_sq_filtered = float(d.gait.gyro_sq_filtered);
+    out->stance_statistic = NAN;
+    out->stance_threshold = NAN;
+    out->has_compass = t_.settings().use_magnetometer && s.has_mag && d.common.initialised;
+    out->kind = DiagnosticsKind::kPaper;
     return true;
   }
 };
 
-/// The ESKF adds its filter, for the smoother.
+/// The rotation about world z (up) of q_now relative to q_start, plus the yaw of q_start: the
+/// heading of a foot whatever way its sensor is mounted. The Z-Y-X yaw alone swings by 180 deg
+/// wherever the sensor's x axis passes the vertical (a sensor on the heel, a steep toe-off);
+/// the twist of the relative rotation is undefined only for a foot turned upside down.
+double heading_since(const core::Quat& q_start, const core::Quat& q_now) {
+  const core::Quat rel = q_now * q_start.conjugate();
+  return double(q_start.yaw()) + 2 * std::atan2(double(rel.z), double(rel.w));
+}
+
+/// The ESKF adds its filter, for the smoother, and its heading and stance detector for plots.
+/// It keeps no compass heading of its own per sample (the compass enters as one update per
+/// trusted stance), so the compass series stays empty.
 class EskfMethod final : public CoreMethod<core::EskfTracker> {
  public:
   using CoreMethod::CoreMethod;
+  core::TrackerOutput push(const core::ImuSample& s) override {
+    core::TrackerOutput out = t_.push(s);
+    if (!has_start_ && t_.diagnostics().common.initialised) {
+      q_start_ = t_.filter().q_b_to_w();
+      has_start_ = true;
+    }
+    return out;
+  }
   const core::Eskf* filter() const override { return &t_.filter(); }
+  bool sample_diagnostics(const core::ImuSample&, SampleDiagnostics* out) const override {
+    const core::ZeroVelocityDiagnostics& zv = t_.diagnostics().detector;
+    out->gyro_heading_rad = NAN;
+    out->compass_heading_rad = NAN;
+    // Before the attitude is initialised there is no heading yet.
+    out->fused_heading_rad = has_start_ ? float(heading_since(q_start_, t_.filter().q_b_to_w())) : NAN;
+    out->accel_sq_filtered = NAN;
+    out->gyro_sq_filtered = NAN;
+    out->stance_statistic = float(zv.statistic);
+    out->stance_threshold = float(zv.threshold);
+    out->has_compass = false;
+    out->kind = DiagnosticsKind::kEskf;
+    return true;
+  }
+
+ private:
+  core::Quat q_start_;
+  bool has_start_ = false;
 };
 
 std::unique_ptr<MethodTracker> make_paper(const TrackOptions& o) {

@@ -31,15 +31,24 @@ struct TrackOptions {
   std::function<void(uint64_t, uint64_t)> progress;
 };
 
-/// What the tracker saw at one sample (the paper's methods' diagnostics after its push); float
-/// since these only feed plots and an hour at 1 kHz should stay small.
+/// Which detector's figures a SampleDiagnostics carries (one per method, see methods.cpp).
+enum class DiagnosticsKind : uint8_t {
+  kPaper,  ///< the paper's chain: y, c, h of Eq. (7) and a_f^2, w_f^2 of Eq. (9, 10)
+  kEskf,   ///< an ESKF method: the filter's yaw and the zero-velocity detector's T and threshold
+};
+
+/// What the tracker saw at one sample, after its push; float since these only feed plots and
+/// an hour at 1 kHz should stay small. A figure a method does not have is NaN.
 struct SampleDiagnostics {
-  float gyro_heading_rad = 0;     ///< y of Eq. (7)
-  float compass_heading_rad = 0;  ///< c of Eq. (7)
-  float fused_heading_rad = 0;    ///< h of Eq. (7)
-  float accel_sq_filtered = 0;    ///< a_f^2 of Eq. (9), (m/s^2)^2
-  float gyro_sq_filtered = 0;     ///< w_f^2 of Eq. (10), (rad/s)^2
+  float gyro_heading_rad = 0;     ///< paper: y of Eq. (7)
+  float compass_heading_rad = 0;  ///< paper: c of Eq. (7)
+  float fused_heading_rad = 0;    ///< paper: h of Eq. (7); ESKF: the filter's heading (yaw, as a turn since the start)
+  float accel_sq_filtered = 0;    ///< paper: a_f^2 of Eq. (9), (m/s^2)^2
+  float gyro_sq_filtered = 0;     ///< paper: w_f^2 of Eq. (10), (rad/s)^2
+  float stance_statistic = 0;     ///< ESKF: the detector's normalised statistic T
+  float stance_threshold = 0;     ///< ESKF: the detector's threshold in force, T units
   bool has_compass = false;       ///< compass_heading_rad is this sample's
+  DiagnosticsKind kind = DiagnosticsKind::kPaper;
 };
 
 struct Summary {
