@@ -1,15 +1,20 @@
 // footnav report: one self-contained HTML page about a tracked recording (plots, 3D view,
-// per-step table, summary, and with --truth the truth overlaid and the error metrics).
+// per-step table, summary, and with --truth, or a manifest's recording and its truth, the
+// truth overlaid and the error metrics).
 #include <fmt/core.h>
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
+#include "footnav/eval/manifest.hpp"
+#include "footnav/eval/run_manifest.hpp"
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/pipeline/track.hpp"
 #include "footnav/report/html_report.hpp"
+#include "footnav/report/manifest_truth.hpp"
 #include "footnav/report/progress_bar.hpp"
 #include "footnav/report/truth.hpp"
 #include "json_output.hpp"
@@ -26,12 +31,48 @@ struct ReportArgs {
   std::string title;
   std::string mag_cal_path;
   std::string method;
+  std::string manifest;  ///< with `id`: the recording and its truth from a manifest
+  std::string id;
   bool no_mag = false;
   bool quiet = false;
   io::ReadOptions read;
 };
 
-int run_report(const ReportArgs& a) {
+/// The manifest's entry named `id`, or null after printing why.
+std::optional<eval::RecordingEntry> manifest_entry(const std::string& path, const std::string& id) {
+  eval::Result<eval::Manifest> m = eval::read_manifest(path);
+  if (!m) {
+    print_error(m.error);
+    return std::nullopt;
+  }
+  for (const eval::RecordingEntry& e : m.value.recordings)
+    if (e.id == id) return e;
+  print_error(path + ": no recording with id `" + id + "`, expected one of the manifest's ids");
+  return std::nullopt;
+}
+
+int run_report(ReportArgs a) {
+  if (a.manifest.empty() == a.input.empty()) {
+    print_error("report: give a recording or --manifest with --id, not both");
+    return 1;
+  }
+  if (a.manifest.empty() != a.id.empty()) {
+    print_error("report: --manifest and --id go together");
+    return 1;
+  }
+  if (!a.manifest.empty() && !a.truth.empty()) {
+    print_error("report: --truth or the manifest's truth, not both");
+    return 1;
+  }
+  std::optional<eval::RecordingEntry> entry;
+  if (!a.manifest.empty()) {
+    entry = manifest_entry(a.manifest, a.id);
+    if (!entry) return 1;
+    a.input = entry->path.string();
+    a.read.format = entry->format;
+    a.read.sensor = entry->sensor;
+    if (a.title.empty()) a.title = entry->id;
+  }
   auto rec = io::read_recording(a.input, a.read);
   if (!rec.ok()) {
     print_error(rec.error().to_string());
@@ -77,6 +118,32 @@ int run_report(const ReportArgs& a) {
     data.truth_label = a.truth;
     data.metrics = report::truth_metrics(*truth, result);
   }
+  report::DrawnTruth manifest_truth;
+  if (entry) {
+    // The same metrics as footnav eval, and the truths drawn over the estimate.
+    const eval::RecordingResult res = eval::result_of_tracked(*entry, rec.value().samples, result);
+    if (!res.ok()) {
+      print_error(res.error);
+      return 1;
+    }
+    data.metrics = res.metrics;
+    auto drawn_truth = report::manifest_truth_for_drawing(*entry, result);
+    if (!drawn_truth) {
+      print_error(drawn_truth.error);
+      return 1;
+    }
+    manifest_truth = std::move(drawn_truth.value);
+    data.truth_label = a.manifest + ", " + entry->id;
+    if (!manifest_truth.track.empty()) {
+      data.truth = &manifest_truth.track;
+      data.truth_label += ": " + manifest_truth.track_label;
+    }
+    if (!manifest_truth.footprints.empty()) {
+      data.footprints = &manifest_truth.footprints;
+      data.footprints_label = manifest_truth.footprints_label;
+    }
+    data.closed_loop_truth = manifest_truth.closed_loop;
+  }
   const std::string html = report::html_report(data);
   auto w = io::AtomicFileWriter::open(a.output);
   if (!w) {
@@ -100,11 +167,15 @@ void add_report(CLI::App& app, int* status) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
       "report", "One self-contained HTML report of a recording: plots, 3D view, steps, summary");
-  cmd->add_option("recording", args->input, "Recording file")->required();
+  cmd->add_option("recording", args->input, "Recording file (or --manifest with --id)");
   cmd->add_option("-o,--output", args->output, "HTML file to write")->required();
   cmd->add_option("--truth", args->truth,
                   "Truth to overlay and compare: simulator truth CSV or pyshoe .mat")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--manifest", args->manifest,
+                  "Manifest whose recording --id to report, with its truth drawn and its metrics")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--id", args->id, "The manifest recording's id");
   cmd->add_option("--title", args->title, "Page title (default: the recording's file name)");
   cmd->add_option("--mag-cal", args->mag_cal_path, "Magnetometer calibration JSON (footnav calibrate-mag)");
   add_method_option(cmd, &args->method);

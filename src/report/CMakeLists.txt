@@ -9,9 +9,11 @@ add_library(footnav_report
   floors.cpp
   html_report.cpp
   manifest_report.cpp
+  manifest_truth.cpp
   plots.cpp
   progress_bar.cpp
   svg.cpp
+  unwrap.cpp
   truth.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_script.cpp
 )

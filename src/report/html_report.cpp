@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "footnav/pipeline/methods.hpp"
 #include "footnav/report/decimate.hpp"
 #include "footnav/report/plots.hpp"
 #include "footnav/report/svg.hpp"
@@ -52,6 +53,16 @@ std::string row(const std::string& name, const std::string& value) {
 
 }  // namespace
 
+bool reads_as_loop(const pipeline::Summary& s, bool closed_loop_truth) {
+  return closed_loop_truth ||
+         (s.distance_2d_m > 0 && s.return_error_2d_m <= kClosedLoopFraction * s.distance_2d_m);
+}
+
+bool has_paper_segments(const pipeline::Summary& s) {
+  const pipeline::MethodInfo* m = pipeline::find_method(s.method);
+  return m != nullptr && m->settings == pipeline::SettingsKind::kPaper;
+}
+
 std::string html_report(const ReportData& d) {
   static const pipeline::TrackResult kEmpty;
   const pipeline::TrackResult& r = d.result ? *d.result : kEmpty;
@@ -75,11 +86,18 @@ std::string html_report(const ReportData& d) {
   out += row("final position (E, N, U)", num(s.final_position_m[0], 3) + ", " +
                                             num(s.final_position_m[1], 3) + ", " +
                                             num(s.final_position_m[2], 3) + " m");
-  out += row("return error 2D / 3D", num(s.return_error_2d_m, 3) + " / " + num(s.return_error_3d_m, 3) + " m");
-  if (s.distance_2d_m > 0)
-    out += row("return error / distance", num(100 * s.return_error_2d_m / s.distance_2d_m, 2) + " %");
-  out += row("motion segments by C1 / C2 (Eq. 9, 10)",
-             std::to_string(s.c1_segments) + " / " + std::to_string(s.c2_segments));
+  if (reads_as_loop(s, d.closed_loop_truth)) {
+    out += row("return error 2D / 3D", num(s.return_error_2d_m, 3) + " / " + num(s.return_error_3d_m, 3) + " m");
+    if (s.distance_2d_m > 0)
+      out += row("return error / distance", num(100 * s.return_error_2d_m / s.distance_2d_m, 2) + " %");
+  } else {
+    // An open walk: where it ended is no error, only how far it went.
+    out += row("start-to-end distance 2D / 3D (open walk)",
+               num(s.return_error_2d_m, 3) + " / " + num(s.return_error_3d_m, 3) + " m");
+  }
+  if (has_paper_segments(s))
+    out += row("motion segments by C1 / C2 (Eq. 9, 10)",
+               std::to_string(s.c1_segments) + " / " + std::to_string(s.c2_segments));
   const auto& f = s.faults;
   out += row("bridged samples (non-finite, non-finite mag, repeated, backward, gaps)",
              fmt::format("{}, {}, {}, {}, {}", f.nonfinite_samples, f.nonfinite_mag,
@@ -98,7 +116,8 @@ std::string html_report(const ReportData& d) {
   }
 
   out += "<h2>Top view</h2>\n";
-  out += top_view_svg(r, d.truth, TopViewOptions{});
+  if (!d.footprints_label.empty()) out += "<p class=\"meta\">" + xml_escape(d.footprints_label) + "</p>";
+  out += top_view_svg(r, d.truth, TopViewOptions{}, d.footprints);
   out += "\n<h2>3D view</h2>\n<canvas id=\"view3d\" width=\"900\" height=\"520\"></canvas>\n";
 
   const std::vector<Floor> floors = floors_of(r);
@@ -158,6 +177,13 @@ std::string html_report(const ReportData& d) {
     for (const core::Vec3& p : d.truth->p_w) tp.push_back({p.x, p.y, p.z});
     out += ",\"truth\":";
     append_xyz(out, tp, decimate_to(tp, d.max_points_3d));
+  }
+  if (d.footprints) {
+    std::vector<Point3> fp;
+    std::vector<size_t> every;
+    for (const core::Vec3& p : *d.footprints) every.push_back(fp.size()), fp.push_back({p.x, p.y, p.z});
+    out += ",\"footprints\":";
+    append_xyz(out, fp, every);
   }
   out += "}</script>\n<pre id=\"selfcheck\">page script did not run</pre>\n<script>\n";
   out += report_script();

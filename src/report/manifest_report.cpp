@@ -12,6 +12,7 @@
 #include "footnav/io/read_recording.hpp"
 #include "footnav/pipeline/track.hpp"
 #include "footnav/report/html_report.hpp"
+#include "footnav/report/manifest_truth.hpp"
 #include "footnav/report/plots.hpp"
 
 namespace footnav::report {
@@ -81,6 +82,18 @@ ManifestReport run_manifest_report(const eval::Manifest& manifest, const std::st
     data.result = &tracked;
     data.gait = options.paper.gait;
     data.metrics = res.metrics;
+    // The truths over the estimate; a truth that cannot be drawn already failed the metrics.
+    DrawnTruth drawn;
+    if (auto t = manifest_truth_for_drawing(entry, tracked)) drawn = std::move(t.value);
+    if (!drawn.track.empty()) {
+      data.truth = &drawn.track;
+      data.truth_label = drawn.track_label;
+    }
+    if (!drawn.footprints.empty()) {
+      data.footprints = &drawn.footprints;
+      data.footprints_label = drawn.footprints_label;
+    }
+    data.closed_loop_truth = drawn.closed_loop;
     data.warnings = rec.value().stats.warnings;
     if (data.warnings.size() > 20) data.warnings.resize(20);
     const std::string file = safe_file_name(entry.id) + ".html";

@@ -9,6 +9,7 @@
 #include "footnav/eval/stance.hpp"
 #include "footnav/report/decimate.hpp"
 #include "footnav/report/svg.hpp"
+#include "footnav/report/unwrap.hpp"
 
 namespace footnav::report {
 
@@ -99,7 +100,7 @@ std::vector<Floor> floors_of(const pipeline::TrackResult& result, const FloorSet
 }
 
 std::string top_view_svg(const pipeline::TrackResult& result, const eval::Trajectory* truth,
-                         const TopViewOptions& o) {
+                         const TopViewOptions& o, const std::vector<core::Vec3>* footprints) {
   std::string out = svg_open(o.width_px, o.height_px, o.id, "plot topview");
   // Extent of everything drawn.
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
@@ -111,6 +112,8 @@ std::string top_view_svg(const pipeline::TrackResult& result, const eval::Trajec
   for (const core::Pose& p : result.poses) grow(p.p_w.x, p.p_w.y);
   if (truth)
     for (const core::Vec3& p : truth->p_w) grow(p.x, p.y);
+  if (footprints)
+    for (const core::Vec3& p : *footprints) grow(p.x, p.y);
   if (!std::isfinite(x_lo)) x_lo = y_lo = -1, x_hi = y_hi = 1;
   // At least 2 m across, 5 % margin, then one scale for both axes (px per m).
   const double cx = (x_lo + x_hi) / 2, cy = (y_lo + y_hi) / 2;
@@ -147,6 +150,14 @@ std::string top_view_svg(const pipeline::TrackResult& result, const eval::Trajec
     append_path(out, kept,
                 R"(class="track-path" fill="none" stroke="#1f5fbf" stroke-width="1.4" stroke-linejoin="round")");
   }
+  if (footprints && !footprints->empty()) {
+    out += R"(<g class="footprints" fill="none" stroke="#8a2be2" stroke-width="1.3">)";
+    for (const core::Vec3& p : *footprints)
+      if (p.is_finite())
+        out += fmt::format(R"(<rect class="footprint" x="{}" y="{}" width="7" height="7"/>)",
+                           num(f.px(p.x) - 3.5), num(f.py(p.y) - 3.5));
+    out += "</g>";
+  }
   if (o.step_markers && !result.steps.empty()) {
     out += R"(<g class="steps" fill="#1f5fbf" fill-opacity="0.55" stroke="none">)";
     for (const core::StepEvent& st : result.steps)
@@ -179,10 +190,12 @@ std::string top_view_svg(const pipeline::TrackResult& result, const eval::Trajec
     std::vector<std::pair<std::string, std::string>> items{
         {"track", R"(stroke="#1f5fbf" stroke-width="2")"}};
     if (truth) items.push_back({"truth", R"(stroke="#888" stroke-width="2" stroke-dasharray="5 3")"});
+    const bool fp = footprints && !footprints->empty();
+    if (fp) items.push_back({"footprints", R"(stroke="#8a2be2" stroke-width="7")"});
     legend(out, f.left, 16, items);
     out += fmt::format(R"(<text x="{}" y="16" font-size="11" fill="#333">{} steps; start )"
                        R"(<tspan fill="#2a2">&#9679;</tspan> end <tspan fill="#d22">&#9632;</tspan></text>)",
-                       num(f.left + (truth ? 150 : 80)), result.steps.size());
+                       num(f.left + (truth ? 150 : 80) + (fp ? 115 : 0)), result.steps.size());
   }
   out += "</svg>";
   return out;
@@ -240,51 +253,146 @@ std::string height_svg(const pipeline::TrackResult& result, const std::vector<Fl
   return out + "</svg>";
 }
 
+namespace {
+
+bool has_diagnostics(const pipeline::TrackResult& result) {
+  return !result.poses.empty() && result.diagnostics.size() == result.poses.size();
+}
+
+pipeline::DiagnosticsKind diagnostics_kind(const pipeline::TrackResult& result) {
+  return has_diagnostics(result) ? result.diagnostics.front().kind : pipeline::DiagnosticsKind::kPaper;
+}
+
+}  // namespace
+
 std::string heading_svg(const pipeline::TrackResult& result, double w, double h,
                         const std::string& id) {
   std::string out = svg_open(w, h, id, "plot heading");
-  if (result.poses.empty() || result.diagnostics.size() != result.poses.size())
+  if (!has_diagnostics(result))
     return out + R"(<text x="10" y="20" font-size="12">no diagnostics recorded</text></svg>)";
+  const bool eskf = diagnostics_kind(result) == pipeline::DiagnosticsKind::kEskf;
   const double t0 = result.poses.front().t_s;
   const size_t n = result.poses.size();
   std::vector<double> t(n), gyro(n), compass(n), fused(n);
+  auto deg = [](float rad) {
+    return std::isfinite(rad) ? double(core::wrap_angle(core::real(rad))) * kRadToDeg : NAN;
+  };
   for (size_t i = 0; i < n; ++i) {
     const pipeline::SampleDiagnostics& d = result.diagnostics[i];
     t[i] = result.poses[i].t_s - t0;
-    gyro[i] = core::wrap_angle(core::real(d.gyro_heading_rad)) * kRadToDeg;
-    compass[i] = d.has_compass ? core::wrap_angle(core::real(d.compass_heading_rad)) * kRadToDeg : NAN;
-    fused[i] = core::wrap_angle(core::real(d.fused_heading_rad)) * kRadToDeg;
+    gyro[i] = deg(d.gyro_heading_rad);
+    compass[i] = d.has_compass ? deg(d.compass_heading_rad) : NAN;
+    fused[i] = deg(d.fused_heading_rad);
   }
+  // Unwrapped, so that crossing +-180 deg is no jump; gyro and compass on the fused one's branch.
+  fused = unwrap_degrees(fused);
+  gyro = on_branch_of(unwrap_degrees(gyro), fused);
+  compass = on_branch_of(unwrap_degrees(compass), fused);
+  double lo = INFINITY, hi = -INFINITY;
+  bool any_compass = false;
+  for (const std::vector<double>* v : {&fused, &gyro, &compass})
+    for (double x : *v)
+      if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x), any_compass |= v == &compass;
+  if (!std::isfinite(lo)) lo = -180, hi = 180;
+  const double pad = std::max(10.0, (hi - lo) * 0.05);
   PlotFrame f;
   f.left = 56, f.top = 22, f.width = w - 70, f.height = h - 66;
   f.x_lo = 0, f.x_hi = std::max(1e-3, t.back());
-  f.y_lo = -180, f.y_hi = 180;
-  draw_axes(out, f, "time (s)", "heading from east (deg)");
-  append_series(out, f, t, compass, R"(class="compass" fill="none" stroke="#e08a00" stroke-width="0.8" stroke-opacity="0.8")", 180);
-  append_series(out, f, t, gyro, R"(class="gyro" fill="none" stroke="#777" stroke-width="1")", 180);
-  append_series(out, f, t, fused, R"(class="fused" fill="none" stroke="#1f5fbf" stroke-width="1.3")", 180);
-  legend(out, f.left, 14,
-         {{"gyro (y, Eq. 7)", R"(stroke="#777" stroke-width="2")"},
-          {"compass (c, Eq. 3-4)", R"(stroke="#e08a00" stroke-width="2")"},
-          {"fused (h, Eq. 7)", R"(stroke="#1f5fbf" stroke-width="2")"}});
+  f.y_lo = lo - pad, f.y_hi = hi + pad;
+  draw_axes(out, f, "time (s)", "heading from east, unwrapped (deg)");
+  append_series(out, f, t, compass, R"(class="compass" fill="none" stroke="#e08a00" stroke-width="0.8" stroke-opacity="0.8")");
+  append_series(out, f, t, gyro, R"(class="gyro" fill="none" stroke="#777" stroke-width="1")");
+  append_series(out, f, t, fused, R"(class="fused" fill="none" stroke="#1f5fbf" stroke-width="1.3")");
+  if (eskf) {
+    legend(out, f.left, 14, {{"filter heading (ESKF yaw)", R"(stroke="#1f5fbf" stroke-width="2")"}});
+    // The ESKF's compass is one heading update per trusted stance, not a per-sample heading.
+    out += fmt::format(R"(<text class="compass-note" x="{}" y="14" font-size="11" fill="#666">)"
+                       R"(no compass series: the ESKF keeps no per-sample compass heading</text>)",
+                       num(f.left + 215));
+  } else {
+    legend(out, f.left, 14,
+           {{"gyro (y, Eq. 7)", R"(stroke="#777" stroke-width="2")"},
+            {"compass (c, Eq. 3-4)", R"(stroke="#e08a00" stroke-width="2")"},
+            {"fused (h, Eq. 7)", R"(stroke="#1f5fbf" stroke-width="2")"}});
+    if (!any_compass)
+      out += fmt::format(R"(<text class="compass-note" x="{}" y="30" font-size="11" fill="#666">)"
+                         R"(no compass heading in this recording</text>)",
+                         num(f.left + 8));
+  }
   return out + "</svg>";
 }
+
+namespace {
+
+/// Stance intervals shaded over a frame.
+void shade_stances(std::string& out, const PlotFrame& f,
+                   const std::vector<std::pair<double, double>>& intervals) {
+  out += "<g class=\"stance-shading\">";
+  for (const auto& [s0, s1] : intervals) {
+    if (s1 < f.x_lo || s0 > f.x_hi) continue;
+    const double x0 = f.px(std::max(s0, f.x_lo)), x1 = f.px(std::min(s1, f.x_hi));
+    out += fmt::format(R"(<rect class="stance" x="{}" y="{}" width="{}" height="{}" fill="#2a2" fill-opacity="0.13"/>)",
+                       num(x0), num(f.top), num(std::max(0.5, x1 - x0)), num(f.height));
+  }
+  out += "</g>";
+}
+
+/// The ESKF's zero-velocity statistic T and the threshold in force, on one log panel.
+std::string eskf_gait_panel(const pipeline::TrackResult& result, double t_lo, double t_hi,
+                            double w, double h, std::string out) {
+  const double t0 = result.poses.front().t_s;
+  const size_t n = result.poses.size();
+  std::vector<double> t(n), stat(n), thr(n);
+  double lo = INFINITY, hi = -INFINITY;
+  for (size_t i = 0; i < n; ++i) {
+    const pipeline::SampleDiagnostics& d = result.diagnostics[i];
+    t[i] = result.poses[i].t_s - t0;
+    // Before the detector has a window both are 0: nothing to draw on a log axis.
+    stat[i] = d.stance_statistic > 0 ? double(d.stance_statistic) : NAN;
+    thr[i] = d.stance_threshold > 0 ? double(d.stance_threshold) : NAN;
+    for (double v : {stat[i], thr[i]})
+      if (std::isfinite(v) && t[i] >= t_lo && t[i] <= t_hi) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  if (!std::isfinite(lo)) lo = 1, hi = 10;
+  PlotFrame f;
+  f.left = 56, f.top = 40, f.width = w - 70, f.height = h - 84;
+  f.x_lo = t_lo, f.x_hi = t_hi, f.y_log = true;
+  f.y_lo = std::pow(10.0, std::floor(std::log10(lo))), f.y_hi = std::pow(10.0, std::ceil(std::log10(hi)));
+  if (!(f.y_hi > f.y_lo)) f.y_hi = f.y_lo * 10;
+  out += fmt::format(R"(<text class="gait-title" x="56" y="30" font-size="12" fill="#333">)"
+                     R"(ESKF zero-velocity detector ({}): statistic T and the threshold in force, log scale</text>)",
+                     xml_escape(result.summary.method));
+  draw_axes(out, f, "time (s)", "T (normalised)");
+  shade_stances(out, f, stance_intervals(result.poses, t0, (t_hi - t_lo) / (w - 70)));
+  append_series(out, f, t, stat, R"(class="statistic" fill="none" stroke="#1f5fbf" stroke-width="1")");
+  append_series(out, f, t, thr, R"(class="threshold" fill="none" stroke="#d22" stroke-dasharray="6 3")");
+  legend(out, 56, 14,
+         {{"statistic T", R"(stroke="#1f5fbf" stroke-width="2")"},
+          {"threshold", R"(stroke="#d22" stroke-dasharray="6 3")"},
+          {"stance", R"(stroke="#2a2" stroke-opacity="0.4" stroke-width="8")"}});
+  return out + "</svg>";
+}
+
+}  // namespace
 
 std::string gait_svg(const pipeline::TrackResult& result, const core::GaitDetectorSettings& gait,
                      double t_lo, double t_hi, double w, double h, const std::string& id) {
   std::string out = svg_open(w, h, id, "plot gait");
-  if (result.poses.empty() || result.diagnostics.size() != result.poses.size())
+  if (!has_diagnostics(result))
     return out + R"(<text x="10" y="20" font-size="12">no diagnostics recorded</text></svg>)";
   const double t0 = result.poses.front().t_s;
   const size_t n = result.poses.size();
+  if (!(t_hi > t_lo)) t_lo = 0, t_hi = std::max(1e-3, result.poses.back().t_s - t0);
+  if (diagnostics_kind(result) == pipeline::DiagnosticsKind::kEskf)
+    return eskf_gait_panel(result, t_lo, t_hi, w, h, std::move(out));
   std::vector<double> t(n), a(n), g(n);
   for (size_t i = 0; i < n; ++i) {
     t[i] = result.poses[i].t_s - t0;
     a[i] = std::max(1e-4, double(result.diagnostics[i].accel_sq_filtered));
     g[i] = std::max(1e-5, double(result.diagnostics[i].gyro_sq_filtered));
   }
-  if (!(t_hi > t_lo)) t_lo = 0, t_hi = std::max(1e-3, t.back());
-  const double panel_h = (h - 30 - 2 * 40) / 2;
+  const double title_h = 16;
+  const double panel_h = (h - 30 - title_h - 2 * 40) / 2;
   const auto intervals = stance_intervals(result.poses, t0, (t_hi - t_lo) / (w - 70));
   struct Panel {
     const std::vector<double>* v;
@@ -297,19 +405,14 @@ std::string gait_svg(const pipeline::TrackResult& result, const core::GaitDetect
   const Panel panels[2] = {
       {&a, double(gait.accel_threshold_mps2_sq), 1e-2, 1e4, "a_f^2 ((m/s^2)^2)", "T_a (Eq. 9)", "accel"},
       {&g, double(gait.gyro_threshold_rad_s_sq), 1e-3, 1e3, "w_f^2 ((rad/s)^2)", "T_w (Eq. 10)", "gyro"}};
+  out += R"(<text class="gait-title" x="56" y="30" font-size="12" fill="#333">)"
+         R"(paper's C1 / C2 (Eq. 9, 10): filtered squares a_f^2 and w_f^2 against T_a and T_w, log scale</text>)";
   for (int p = 0; p < 2; ++p) {
     PlotFrame f;
-    f.left = 56, f.top = 22 + p * (panel_h + 40), f.width = w - 70, f.height = panel_h;
+    f.left = 56, f.top = 22 + title_h + p * (panel_h + 40), f.width = w - 70, f.height = panel_h;
     f.x_lo = t_lo, f.x_hi = t_hi, f.y_lo = panels[p].lo, f.y_hi = panels[p].hi, f.y_log = true;
     draw_axes(out, f, p == 1 ? "time (s)" : "", panels[p].title);
-    out += "<g class=\"stance-shading\">";
-    for (const auto& [s0, s1] : intervals) {
-      if (s1 < t_lo || s0 > t_hi) continue;
-      const double x0 = f.px(std::max(s0, t_lo)), x1 = f.px(std::min(s1, t_hi));
-      out += fmt::format(R"(<rect class="stance" x="{}" y="{}" width="{}" height="{}" fill="#2a2" fill-opacity="0.13"/>)",
-                         num(x0), num(f.top), num(std::max(0.5, x1 - x0)), num(f.height));
-    }
-    out += "</g>";
+    shade_stances(out, f, intervals);
     append_series(out, f, t, *panels[p].v,
                   fmt::format(R"(class="{}" fill="none" stroke="#1f5fbf" stroke-width="1")", panels[p].cls));
     const double y = f.py(panels[p].threshold);

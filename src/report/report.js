@@ -7,9 +7,9 @@
   var BG = [251, 251, 251];
   // The view: yaw about the up axis, pitch from the horizon, zoom about the centre.
   var view = { yaw: -0.6, pitch: 0.6, zoom: 1 };
-  var pts = data.path, steps = data.steps, truth = data.truth || [];
+  var pts = data.path, steps = data.steps, truth = data.truth || [], footprints = data.footprints || [];
   var lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
-  [pts, truth].forEach(function (list) {
+  [pts, truth, footprints].forEach(function (list) {
     for (var i = 0; i < list.length; i += 3)
       for (var k = 0; k < 3; ++k) {
         lo[k] = Math.min(lo[k], list[i + k]);
@@ -102,6 +102,11 @@
       var s = project(steps[i], steps[i + 1], steps[i + 2]);
       ctx.fillRect(s[0] - 1.5, s[1] - 1.5, 3, 3);
     }
+    ctx.strokeStyle = "#8a2be2"; ctx.lineWidth = 1.3;
+    for (var f = 0; f < footprints.length; f += 3) {
+      var q = project(footprints[f], footprints[f + 1], footprints[f + 2]);
+      ctx.strokeRect(q[0] - 3.5, q[1] - 3.5, 7, 7);
+    }
     if (pts.length >= 3) {
       var st = project(pts[0], pts[1], pts[2]), en = project(pts[pts.length - 3], pts[pts.length - 2], pts[pts.length - 1]);
       ctx.fillStyle = "#2a2"; ctx.beginPath(); ctx.arc(st[0], st[1], 6, 0, 2 * Math.PI); ctx.fill();
@@ -136,6 +141,25 @@
       if (Math.abs(img[i] - BG[0]) + Math.abs(img[i + 1] - BG[1]) + Math.abs(img[i + 2] - BG[2]) > 30) ++n;
     return n;
   }
+  // Points of a drawn series and the largest vertical step between two of them in one stroke.
+  function series(selector) {
+    var out = { points: 0, strokes: 0, max_jump_px: 0 };
+    document.querySelectorAll(selector).forEach(function (path) {
+      var prev = null;
+      (path.getAttribute("d").match(/[ML][^ML]+/g) || []).forEach(function (cmd) {
+        var xy = cmd.slice(1).split(",").map(Number);
+        if (cmd[0] === "M") { ++out.strokes; prev = null; }
+        if (prev) out.max_jump_px = Math.max(out.max_jump_px, Math.abs(xy[1] - prev[1]));
+        prev = xy;
+        ++out.points;
+      });
+    });
+    return out;
+  }
+  function text(selector) {
+    var e = document.querySelector(selector);
+    return e ? e.textContent : "";
+  }
   var summary = document.getElementById("summary");
   var check = {
     step_markers: document.querySelectorAll("#topview .step-marker").length,
@@ -145,7 +169,14 @@
     end_markers: document.querySelectorAll("#topview .end-marker").length,
     svg_plots: document.querySelectorAll("svg.plot").length,
     canvas_inked_pixels: inkedPixels(),
-    canvas_pixels: canvas.width * canvas.height
+    canvas_pixels: canvas.width * canvas.height,
+    heading: series("#heading path.fused"),
+    compass: series("#heading path.compass"),
+    gait: series("#gait path.accel, #gait path.gyro, #gait path.statistic"),
+    gait_title: text("#gait .gait-title"),
+    footprints: document.querySelectorAll("#topview .footprint").length,
+    summary_rows: Array.prototype.map.call(document.querySelectorAll("#summary td:first-child"),
+                                           function (td) { return td.textContent; })
   };
   check.ok = check.step_markers === check.summary_steps && check.step_rows === check.summary_steps &&
     check.start_markers === 1 && check.end_markers === 1 && check.canvas_inked_pixels > 500;

@@ -1,5 +1,6 @@
 // footnav::report without a browser: numbers and ticks, decimation, floors, the SVG's
-// well-formedness, the report's size for an hour of walking, and the progress bar.
+// well-formedness, unwrapped headings, the plots and summary of each kind of method, the
+// report's size for an hour of walking, and the progress bar.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "footnav/report/plots.hpp"
 #include "footnav/report/progress_bar.hpp"
 #include "footnav/report/svg.hpp"
+#include "footnav/report/unwrap.hpp"
 #include "synthetic_walk.hpp"
 #include "xml_check.hpp"
 
@@ -133,6 +135,138 @@ TEST(Plots, TopViewUsesOneScaleForBothAxes) {
   }
   ASSERT_GT(x_hi - x_lo, 100);
   EXPECT_NEAR((x_hi - x_lo) / (y_hi - y_lo), 1.0, 0.02);
+}
+
+TEST(Unwrap, AddsTurnsAcrossTheWrapAndSkipsGaps) {
+  const std::vector<double> u = fr::unwrap_degrees({170, 179, -179, -170, NAN, 175, -10, 20});
+  ASSERT_EQ(u.size(), 8u);
+  EXPECT_DOUBLE_EQ(u[2], 181);
+  EXPECT_DOUBLE_EQ(u[3], 190);
+  EXPECT_TRUE(std::isnan(u[4]));
+  EXPECT_DOUBLE_EQ(u[5], 175);  // nearest to 190, across the gap
+  EXPECT_DOUBLE_EQ(u[6], 350);  // 175 deg on, not 185 back
+  EXPECT_DOUBLE_EQ(u[7], 380);
+  // A second series joins the first one's branch at their first common sample.
+  const std::vector<double> b = fr::on_branch_of({NAN, -178, -170}, {NAN, 181, 190});
+  EXPECT_DOUBLE_EQ(b[1], 182);
+  EXPECT_DOUBLE_EQ(b[2], 190);
+}
+
+namespace {
+
+/// The number of strokes ("M") of the path with class `cls` in `svg`, and its largest
+/// vertical step between consecutive points.
+std::pair<int, double> strokes_and_jump(const std::string& svg, const std::string& cls) {
+  const size_t c = svg.find("class=\"" + cls + "\"");
+  if (c == std::string::npos) return {0, 0};
+  const size_t d0 = svg.rfind("d=\"", c) + 3, d1 = svg.find('"', d0);
+  const std::string d = svg.substr(d0, d1 - d0);
+  std::regex re("([ML])([-0-9.]+),([-0-9.]+)");
+  int strokes = 0;
+  double jump = 0, last = NAN;
+  for (auto it = std::sregex_iterator(d.begin(), d.end(), re); it != std::sregex_iterator(); ++it) {
+    const double y = std::stod((*it)[3]);
+    if ((*it)[1] == "M") ++strokes, last = NAN;
+    if (std::isfinite(last)) jump = std::max(jump, std::abs(y - last));
+    last = y;
+  }
+  return {strokes, jump};
+}
+
+}  // namespace
+
+TEST(Plots, HeadingIsUnwrappedAtTheWrap) {
+  // Around the square twice: the wrapped heading crosses +-180 deg four times.
+  auto walk = synthetic_walk(140, 100, 0);
+  for (auto& d : walk.diagnostics) {
+    d.fused_heading_rad = float(std::remainder(double(d.fused_heading_rad), 2 * 3.14159265358979));
+    d.gyro_heading_rad = float(std::remainder(double(d.gyro_heading_rad), 2 * 3.14159265358979));
+  }
+  const std::string svg = fr::heading_svg(walk, 900, 260);
+  EXPECT_EQ(xml_fault(svg), "");
+  for (const char* cls : {"fused", "gyro"}) {
+    const auto [strokes, jump] = strokes_and_jump(svg, cls);
+    EXPECT_EQ(strokes, 1) << cls;
+    // A 90 deg turn within a pixel column steps about 1/8 of the plot (194 px over ~700 deg).
+    EXPECT_LT(jump, 40) << cls;
+  }
+}
+
+/// The synthetic walk as an ESKF method records it: the filter's yaw and the detector.
+footnav::pipeline::TrackResult eskf_walk() {
+  auto walk = synthetic_walk(50, 100, 0);
+  walk.summary.method = "eskf";
+  for (size_t i = 0; i < walk.diagnostics.size(); ++i) {
+    auto& d = walk.diagnostics[i];
+    d.gyro_heading_rad = d.compass_heading_rad = NAN;
+    d.accel_sq_filtered = d.gyro_sq_filtered = NAN;
+    d.has_compass = false;
+    d.stance_statistic = walk.poses[i].stance ? 3.f : 2000.f;
+    d.stance_threshold = 60.f;
+    d.kind = footnav::pipeline::DiagnosticsKind::kEskf;
+  }
+  return walk;
+}
+
+TEST(Plots, EskfGaitPlotShowsItsStatisticAndThreshold) {
+  const auto walk = eskf_walk();
+  const std::string gait = fr::gait_svg(walk, {}, 0, 0, 900, 340, "gait");
+  EXPECT_EQ(xml_fault(gait), "");
+  EXPECT_EQ(count(gait, "no diagnostics"), 0u);
+  EXPECT_EQ(count(gait, "ESKF zero-velocity detector (eskf)"), 1u);
+  EXPECT_EQ(count(gait, "class=\"statistic\""), 1u);
+  EXPECT_EQ(count(gait, "class=\"threshold\""), 1u);
+  EXPECT_EQ(count(gait, "class=\"accel\""), 0u);
+  const std::string heading = fr::heading_svg(walk, 900, 260);
+  EXPECT_EQ(strokes_and_jump(heading, "fused").first, 1);
+  EXPECT_EQ(count(heading, "class=\"compass\""), 0u);
+  EXPECT_EQ(count(heading, "class=\"compass-note\""), 1u);
+  // The paper's plot names its own statistics.
+  const std::string paper = fr::gait_svg(synthetic_walk(60, 100, 0), {}, 0, 0, 900, 340, "gait");
+  EXPECT_EQ(count(paper, "paper's C1 / C2"), 1u);
+  EXPECT_EQ(count(paper, "class=\"accel\""), 1u);
+}
+
+TEST(HtmlReport, SummaryShowsWhatApplies) {
+  footnav::pipeline::Summary s;
+  s.distance_2d_m = 100;
+  s.return_error_2d_m = 5;
+  EXPECT_TRUE(fr::reads_as_loop(s, false));  // 5 % apart: a loop
+  s.return_error_2d_m = 5.5;
+  EXPECT_FALSE(fr::reads_as_loop(s, false));
+  EXPECT_TRUE(fr::reads_as_loop(s, true));   // the truth says so
+  s.distance_2d_m = 0;
+  s.return_error_2d_m = 0;
+  EXPECT_FALSE(fr::reads_as_loop(s, false));  // no steps: no loop to close
+
+  // The square walk ends away from its start (50 s: three sides).
+  const auto walk = eskf_walk();
+  fr::ReportData d;
+  d.result = &walk;
+  std::string html = fr::html_report(d);
+  EXPECT_EQ(count(html, "start-to-end distance"), 1u);
+  EXPECT_EQ(count(html, "return error"), 0u);
+  EXPECT_EQ(count(html, "C1 / C2 (Eq. 9, 10)"), 0u);
+  d.closed_loop_truth = true;
+  html = fr::html_report(d);
+  EXPECT_EQ(count(html, "start-to-end distance"), 0u);
+  EXPECT_EQ(count(html, "return error 2D / 3D"), 1u);
+  auto paper = synthetic_walk(60, 100, 0);
+  paper.summary.method = "paper";
+  d.result = &paper;
+  EXPECT_EQ(count(fr::html_report(d), "motion segments by C1 / C2 (Eq. 9, 10)"), 1u);
+}
+
+TEST(HtmlReport, FootprintsAreDrawnInTheTopView) {
+  const auto walk = synthetic_walk(30, 100, 0);
+  const std::vector<footnav::core::Vec3> fp{{0, 0, 0}, {1.2, 0.1, 0}, {2.4, -0.1, 0}};
+  fr::ReportData d;
+  d.result = &walk;
+  d.footprints = &fp;
+  d.footprints_label = "footprints (3)";
+  const std::string html = fr::html_report(d);
+  EXPECT_EQ(count(html, "class=\"footprint\""), 3u);
+  EXPECT_EQ(count(html, "\"footprints\":["), 1u);  // and in the 3D view's data
 }
 
 TEST(HtmlReport, OneHourStaysUnderAFewMegabytes) {

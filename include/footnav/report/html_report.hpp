@@ -26,10 +26,24 @@ struct ReportData {
   core::GaitDetectorSettings gait;                ///< the thresholds the tracker used
   const eval::Trajectory* truth = nullptr;        ///< in the estimate's frame, or null
   std::string truth_label;                        ///< e.g. the truth file
+  const std::vector<core::Vec3>* footprints = nullptr;  ///< measured on the floor, in the estimate's frame, or null
+  std::string footprints_label;                   ///< how they were aligned
+  bool closed_loop_truth = false;                 ///< the walk is known to return to its start
   eval::MetricList metrics;                       ///< errors against the truth
   std::vector<std::string> warnings;              ///< from the reader
   size_t max_points_3d = 20000;                   ///< drawn 3D points at most (decimated)
 };
+
+/// A walk whose start and end are this fraction of its path length apart or less is taken to
+/// be a loop (summary: "return error"); farther, it is an open walk ("start-to-end distance").
+inline constexpr double kClosedLoopFraction = 0.05;
+
+/// True when the summary reports a return error: the truth says the walk is a loop, or its
+/// start and end are within kClosedLoopFraction of the path length (of a walk with steps).
+bool reads_as_loop(const pipeline::Summary& s, bool closed_loop_truth);
+
+/// True for the methods whose summary has the paper's C1 / C2 segment counts (its detector).
+bool has_paper_segments(const pipeline::Summary& s);
 
 /// The whole page as text.
 std::string html_report(const ReportData& data);
