@@ -8,8 +8,10 @@ DEMO_DIR ?= $(BUILD)/demo
 
 all: build
 
+# DEPS_FLAGS: what install-deps.sh adds to the build's packages (`make test` sets it below).
+DEPS_FLAGS ?=
 deps:
-	@scripts/install-deps.sh
+	@scripts/install-deps.sh $(DEPS_FLAGS)
 
 configure: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) > /dev/null
@@ -17,8 +19,13 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The whole suite; it includes the qemu comparison (tests/firmware) when the cross tools are
-# installed (scripts/install-deps.sh --cross), and skips it otherwise.
+# The whole suite, with what every test needs installed first: Chromium for the report's
+# headless-browser test and the cross tools with qemu for the firmware comparison
+# (tests/firmware), which would skip without them. As root only the test that needs a
+# read-only folder (AtomicFile.UnwritableFolderIsAnError) skips. The flags reach `deps`
+# through `build` and `configure`, so the cross tools are there when CMake looks for them.
+test: DEPS_FLAGS = --browser --cross
+test-sanitize: DEPS_FLAGS = --browser --cross
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 

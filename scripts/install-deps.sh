@@ -8,6 +8,7 @@
 #   `make firmware-test`, and socat for driving `footnav stream` by hand.
 #   --browser: also Chromium, for the report's headless-browser test and the screenshot script
 #   (the test skips without it).
+# `make test` passes both flags, so that no test skips for want of a tool; `make demo` neither.
 set -euo pipefail
 cross=()
 browser=()
