@@ -53,7 +53,8 @@ std::optional<eval::RecordingEntry> manifest_entry(const std::string& path, cons
 
 int run_report(ReportArgs a) {
   if (a.manifest.empty() == a.input.empty()) {
-    print_error("report: give a recording or --manifest with --id, not both");
+    print_error(a.input.empty() ? "report: give a recording, or --manifest with --id"
+                                : "report: a recording or --manifest, not both");
     return 1;
   }
   if (a.manifest.empty() != a.id.empty()) {

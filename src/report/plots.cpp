@@ -25,10 +25,9 @@ std::string svg_open(double w, double h, const std::string& id, const std::strin
 }
 
 /// A series drawn in a frame: bucketed to 2 values per pixel column when long, broken at
-/// non-finite values and at jumps larger than `break_jump` (data units), then simplified.
+/// non-finite values, then simplified.
 void append_series(std::string& out, const PlotFrame& f, const std::vector<double>& t,
-                   const std::vector<double>& v, std::string_view attrs,
-                   double break_jump = INFINITY) {
+                   const std::vector<double>& v, std::string_view attrs) {
   std::vector<size_t> idx = min_max_buckets(t, v, size_t(std::max(1.0, f.width)));
   std::vector<Point2> run;
   std::vector<Point2> all;
@@ -37,12 +36,12 @@ void append_series(std::string& out, const PlotFrame& f, const std::vector<doubl
     all.push_back({NAN, NAN});
     run.clear();
   };
-  double last = NAN;
   for (size_t i : idx) {
     if (t[i] < f.x_lo || t[i] > f.x_hi) continue;
-    if (!std::isfinite(v[i]) || (std::isfinite(last) && std::abs(v[i] - last) > break_jump)) flush();
-    if (std::isfinite(v[i])) run.push_back({f.px(t[i]), f.py(v[i])});
-    last = v[i];
+    if (std::isfinite(v[i]))
+      run.push_back({f.px(t[i]), f.py(v[i])});
+    else
+      flush();
   }
   flush();
   append_path(out, all, attrs);

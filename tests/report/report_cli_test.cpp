@@ -103,4 +103,33 @@ TEST_F(CliReport, EvalHtmlLinksEachRecordingsReport) {
   EXPECT_NE(text.find("id=\"thumb-sim-paper-4\""), std::string::npos);
 }
 
+TEST_F(CliReport, EvalHtmlReportsDrawTheManifestsTruth) {
+  const std::string data = footnav::test::data_dir();
+  if (data.empty()) GTEST_SKIP() << "shared datasets absent";
+  // Two real recordings: footprints on the floor (an open walk) and a Vicon capture.
+  const fs::path manifest = dir_ / "truth_manifest.json";
+  std::ofstream(manifest) << R"({"schema": "footnav-manifest/1", "recordings": [
+    {"id": "microstrain-31", "path": ")" << data << R"(/microstrain-footprints/SensorConnectData_31.csv",
+     "format": "microstrain-csv", "truth": [{"kind": "footprints",
+     "path": ")" << data << R"(/microstrain-footprints/SensorConnectData_31.mat"}]},
+    {"id": "vicon", "path": ")" << data << R"(/pyshoe-vicon/2017-11-22-11-22-03.mat",
+     "format": "pyshoe-mat", "truth": [{"kind": "mocap", "source": "pyshoe-mat"}]}]})";
+  const fs::path page = dir_ / "truth_eval.html";
+  ASSERT_EQ(run("eval --manifest " + manifest.string() + " --jobs 2 --html " + page.string()), 0);
+  const std::string ms = slurp(dir_ / "truth_eval_reports" / "microstrain-31.html");
+  EXPECT_EQ(count(ms, "class=\"footprint\""), 34u);  // the start and after each of 33 strides
+  EXPECT_EQ(count(ms, "start-to-end distance"), 1u);
+  EXPECT_EQ(count(ms, "return error"), 0u);
+  const std::string vicon = slurp(dir_ / "truth_eval_reports" / "vicon.html");
+  EXPECT_GE(count(vicon, "class=\"truth-path\""), 2u);  // top view and height
+  EXPECT_NE(vicon.find("\"truth\":["), std::string::npos);  // and the 3D view
+  EXPECT_NE(vicon.find("ate_2d_m"), std::string::npos);
+  // footnav report --manifest --id gives the same page's truth; a wrong id is an error.
+  const fs::path one = dir_ / "vicon.html";
+  ASSERT_EQ(run("report --manifest " + manifest.string() + " --id vicon -q -o " + one.string()), 0);
+  EXPECT_GE(count(slurp(one), "class=\"truth-path\""), 2u);
+  EXPECT_EQ(run("report --manifest " + manifest.string() + " --id nope -o " + (dir_ / "nope.html").string()), 1);
+  EXPECT_FALSE(fs::exists(dir_ / "nope.html"));
+}
+
 }  // namespace
