@@ -15,6 +15,8 @@ add_library(footnav_core
   detectors/sliding_range.cpp
   detectors/stance_model.cpp
   detectors/zero_velocity_detector.cpp
+  # gait events
+  gait/gait_event_detector.cpp
   # the paper's chain
   paper/ahrs.cpp
   paper/heading_fusion.cpp

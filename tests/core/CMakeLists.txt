@@ -21,3 +21,7 @@ target_link_libraries(footnav_core_alloc_tests PRIVATE footnav::core)
 # The error-state Kalman filter, the zero-velocity detectors and their tracker.
 footnav_add_test(footnav_eskf_tests test_eskf.cpp test_compass.cpp)
 target_link_libraries(footnav_eskf_tests PRIVATE footnav::core footnav::sim)
+
+# Gait events per stride on simulated walks (the simulator's truth knows the contacts).
+footnav_add_test(footnav_gait_event_tests test_gait_event_detector.cpp)
+target_link_libraries(footnav_gait_event_tests PRIVATE footnav::core footnav::sim)

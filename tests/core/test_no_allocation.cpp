@@ -9,6 +9,7 @@
 
 #include "footnav/core/math/conventions.hpp"
 #include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/gait/gait_event_detector.hpp"
 #include "footnav/core/paper/paper_tracker.hpp"
 
 namespace {
@@ -59,5 +60,24 @@ TEST(NoAllocation, EskfTrackerPushAllocatesNothing) {
   }
   EXPECT_GT(tracker.steps(), 10u);
   EXPECT_GT(tracker.faults().nonfinite_samples, 0u);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(NoAllocation, GaitEventDetectorUpdateAllocatesNothing) {
+  GaitEventDetector detector;
+  const long before = g_allocations.load();
+  uint32_t strides = 0;
+  double t = 0;
+  for (int i = 0; i < 20000; ++i, t += 0.005) {
+    ImuSample s;
+    s.t_s = t;
+    const bool swing = (i / 100) % 2 == 1;
+    const double phase = (i % 100) * 0.01 * 2 * 3.14159265358979;  // one rate cycle per swing
+    s.accel_b = {swing ? 8.0 * std::sin(i * 0.1) : 0.0, 0.0, kStandardGravity_mps2};
+    s.gyro_b = {0.0, swing ? -4.0 * std::sin(phase) : 0.0, 0.0};
+    if (i % 997 == 0) s.accel_b.x = NAN;
+    if (detector.update(s, !swing)) ++strides;
+  }
+  EXPECT_GT(strides, 10u);
   EXPECT_EQ(g_allocations.load() - before, 0);
 }

@@ -1,0 +1,152 @@
+#include "footnav/core/gait/gait_event_detector.hpp"
+
+#include <cmath>
+
+namespace footnav::core {
+
+namespace {
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+void GaitEventDetector::reset() { *this = GaitEventDetector(settings_); }
+
+const GaitEventDetector::Held& GaitEventDetector::held(uint32_t age) const {
+  return ring_[(head_ + kCapacity - 1 - age) % kCapacity];
+}
+
+bool GaitEventDetector::update(const ImuSample& s, bool stance) {
+  const uint64_t index = next_sample_++;
+  if (!std::isfinite(s.t_s) || !finite(s.accel_b) || !finite(s.gyro_b)) return false;
+  Held& h = ring_[head_];
+  h = Held{s.t_s, index, s.accel_b.norm(), s.gyro_b};
+  head_ = (head_ + 1) % kCapacity;
+  if (count_ < kCapacity) ++count_;
+
+  const real rate = s.gyro_b.norm();
+  bool emitted = false;
+  switch (phase_) {
+    case Phase::kStance:
+      if (stance) {
+        if (!seen_stance_ || rate < quiet_rate_) {
+          quiet_rate_ = rate;
+          t_quiet_s_ = s.t_s;
+          quiet_sample_ = index;
+          up_b_ = s.accel_b.normalized();
+        }
+        seen_stance_ = true;
+        break;
+      }
+      if (!seen_stance_) break;  // moving from the start: no stance to begin a stride from
+      phase_ = Phase::kSwing;
+      t_swing_flag_s_ = s.t_s;
+      for (real& m : swing_m_) m = 0;
+      pending_ = GaitStride{};
+      pending_.t_ms_s = t_quiet_s_;
+      pending_.ms_sample = quiet_sample_;
+      [[fallthrough]];
+    case Phase::kSwing:
+      if (!stance) {
+        const Vec3 g = s.gyro_b - up_b_ * s.gyro_b.dot(up_b_);  // the heading's turn left out
+        swing_m_[0] += g.x * g.x;
+        swing_m_[1] += g.x * g.y;
+        swing_m_[2] += g.x * g.z;
+        swing_m_[3] += g.y * g.y;
+        swing_m_[4] += g.y * g.z;
+        swing_m_[5] += g.z * g.z;
+      }
+      if (stance) {
+        phase_ = Phase::kLanding;
+        t_stance_flag_s_ = s.t_s;
+      }
+      break;
+    case Phase::kLanding:
+      if (!stance) {  // the swing resumed before the landing was final: one swing
+        phase_ = Phase::kSwing;
+        break;
+      }
+      if (s.t_s < t_stance_flag_s_ + double(settings_.ic_after_s)) break;
+      find_events();
+      if (pending_.t_ic_s > pending_.t_tc_s) {
+        pending_.index = ++strides_;
+        stride_ = pending_;
+        emitted = true;
+      }
+      phase_ = Phase::kStance;
+      quiet_rate_ = rate;
+      t_quiet_s_ = s.t_s;
+      quiet_sample_ = index;
+      up_b_ = s.accel_b.normalized();
+      break;
+  }
+  return emitted;
+}
+
+Vec3 GaitEventDetector::swing_axis(uint32_t oldest, uint32_t last) const {
+  // Principal eigenvector of the swing's sum of g g^T (g without its component along the
+  // stance's vertical, so that a turning step still gives its pitch axis) by power iteration, started from the
+  // column of the largest diagonal term (never orthogonal to the dominant axis in practice).
+  const real* m = swing_m_;
+  auto mul = [m](const Vec3& v) {
+    return Vec3{m[0] * v.x + m[1] * v.y + m[2] * v.z, m[1] * v.x + m[3] * v.y + m[4] * v.z,
+                m[2] * v.x + m[4] * v.y + m[5] * v.z};
+  };
+  Vec3 v = m[0] >= m[3] && m[0] >= m[5] ? Vec3{m[0], m[1], m[2]}
+           : m[3] >= m[5]               ? Vec3{m[1], m[3], m[4]}
+                                        : Vec3{m[2], m[4], m[5]};
+  for (int i = 0; i < 16; ++i) v = mul(v).normalized();
+  v = v.normalized();
+  // The sign: the swing starts and ends flat, and the heel-up pitch before toe off is larger
+  // than the toe-up pitch at heel strike (walking: some 60 against 20 degrees, Perry, Gait
+  // Analysis, 1992), so the largest excursion of the integrated rate is the heel-up one. Make it
+  // negative: the swing's forward rotation is then positive.
+  double angle = 0, low = 0, high = 0;
+  for (uint32_t age = oldest; age-- > last;) {
+    const Held& h = held(age);
+    angle += double(h.gyro_b.dot(v)) * (h.t_s - held(age + 1).t_s);
+    low = angle < low ? angle : low;
+    high = angle > high ? angle : high;
+  }
+  return -low >= high ? v : v * real(-1);
+}
+
+void GaitEventDetector::find_events() {
+  pending_.t_tc_s = t_swing_flag_s_;
+  pending_.t_ic_s = t_stance_flag_s_;
+  // Ages count back from the newest sample: the swing runs from `oldest` down to `last`.
+  uint32_t oldest = 0;
+  while (oldest + 1 < count_ && held(oldest + 1).t_s >= t_swing_flag_s_) ++oldest;
+  uint32_t last = 0;
+  while (last < oldest && held(last).t_s > t_stance_flag_s_) ++last;
+  const Vec3 axis = swing_axis(oldest, last);
+  if (axis.squared_norm() == 0) return;
+  auto rate = [this, &axis](uint32_t age) { return held(age).gyro_b.dot(axis); };
+  uint32_t peak = oldest;
+  for (uint32_t age = oldest; age-- > last;)
+    if (rate(age) > rate(peak)) peak = age;
+  // Terminal contact: the push-off's rate minimum, then the acceleration peak up to the swing's peak.
+  uint32_t push = oldest;
+  for (uint32_t age = oldest; age-- > peak + 1;)
+    if (rate(age) < rate(push)) push = age;
+  uint32_t tc = push;
+  for (uint32_t age = push; age-- > peak + 1;)
+    if (held(age).accel_norm > held(tc).accel_norm) tc = age;
+  pending_.t_tc_s = held(tc).t_s;
+  pending_.tc_sample = held(tc).sample;
+  // Initial contact: the first downward crossing after the peak.
+  for (uint32_t age = peak; age-- > 0;) {
+    const real r0 = rate(age + 1);
+    const real r1 = rate(age);
+    if (r0 >= 0 && r1 < 0) {
+      const Held& before = held(age + 1);
+      const Held& h = held(age);
+      const double f = double(r0 / (r0 - r1));
+      pending_.t_ic_s = before.t_s + f * (h.t_s - before.t_s);
+      pending_.ic_sample = h.sample;
+      return;
+    }
+  }
+}
+
+}  // namespace footnav::core

@@ -1,0 +1,122 @@
+// GaitEventDetector on simulated walks, whose truth knows when the foot left and reached the
+// ground: the simulator's movement is heel-off, swing, heel strike (sim/gait.hpp), so the toe
+// leaves at the end of heel-off and the heel lands at the start of the heel strike roll. Its
+// pitch peaks toe-up a fifth of the heel-strike roll before the contact (src/sim/walk_motion.cpp),
+// so the end of the swing rotation comes that much early there. The simulated foot has no
+// push-off impulse (smooth profiles, no ground reaction): the terminal contact's timing is
+// measured on the real recordings (tests/eval); here it must lie in the push-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/gait/gait_event_detector.hpp"
+#include "footnav/sim/scenarios.hpp"
+#include "footnav/sim/simulate.hpp"
+
+using namespace footnav::core;
+
+namespace {
+
+struct Emitted {
+  GaitStride stride;
+  double t_emitted_s;
+};
+
+std::vector<Emitted> run(const std::vector<ImuSample>& samples) {
+  EskfTracker tracker;
+  GaitEventDetector detector;
+  std::vector<Emitted> out;
+  for (const ImuSample& s : samples) {
+    const TrackerOutput o = tracker.push(s);
+    if (detector.update(s, o.pose.stance)) out.push_back({detector.stride(), s.t_s});
+  }
+  return out;
+}
+
+void check_walk(const char* scenario, double rate_hz, double rate_zero_tolerance_s) {
+  SCOPED_TRACE(std::string(scenario) + " at " + std::to_string(rate_hz) + " Hz");
+  const auto sim = footnav::sim::simulate(scenario, 11, rate_hz);
+  ASSERT_TRUE(sim.ok()) << sim.error;
+  const auto plan = footnav::sim::scenario_plan(scenario);
+  ASSERT_TRUE(plan.has_value());
+  const std::vector<Emitted> got = run(sim.simulation.samples);
+  const auto& truth = sim.simulation.strides;
+  ASSERT_EQ(got.size(), truth.size());
+  for (size_t k = 0; k < truth.size(); ++k) {
+    const double move_s = truth[k].t_end_s - truth[k].t_start_s;
+    const double tc_s = truth[k].t_start_s + plan->gait.heel_off_fraction * move_s;
+    const double ic_s = truth[k].t_end_s - plan->gait.heel_strike_fraction * move_s;
+    const GaitStride& s = got[k].stride;
+    EXPECT_EQ(s.index, k + 1);
+    const double rate_zero_s = ic_s - 0.2 * plan->gait.heel_strike_fraction * move_s;
+    EXPECT_NEAR(s.t_ic_s, rate_zero_s, rate_zero_tolerance_s) << "stride " << k + 1;
+    EXPECT_NEAR(s.t_ic_s, ic_s, 0.021 + rate_zero_tolerance_s) << "stride " << k + 1;
+    // Push-off: after the heel rose, before mid-swing.
+    const double mid_swing_s = 0.5 * (tc_s + ic_s);
+    EXPECT_GT(s.t_tc_s, truth[k].t_start_s) << "stride " << k + 1;
+    EXPECT_LT(s.t_tc_s, mid_swing_s) << "stride " << k + 1;
+    EXPECT_LT(s.t_ms_s, s.t_tc_s);
+    EXPECT_LT(s.t_tc_s, s.t_ic_s);
+    // Mid-stance: a truly still sample, of the stance before this stride's movement.
+    ASSERT_LT(s.ms_sample, sim.simulation.truth.size());
+    EXPECT_TRUE(sim.simulation.truth[s.ms_sample].stance) << "stride " << k + 1;
+    EXPECT_LT(s.t_ms_s, truth[k].t_start_s);
+    if (k > 0) EXPECT_GT(s.t_ms_s, truth[k - 1].t_end_s);
+    // Sample indices agree with the times.
+    EXPECT_DOUBLE_EQ(sim.simulation.samples[s.tc_sample].t_s, s.t_tc_s);
+    EXPECT_GE(sim.simulation.samples[s.ic_sample].t_s, s.t_ic_s);
+    EXPECT_LT(sim.simulation.samples[s.ic_sample].t_s, s.t_ic_s + 1.5 / rate_hz);
+    // Causal: final within a few tenths of a second of its last event.
+    EXPECT_LT(got[k].t_emitted_s - s.t_ic_s, 0.5);
+  }
+}
+
+}  // namespace
+
+TEST(GaitEventDetector, SimulatedStraightWalkAtOneAndTwoHundredHertz) {
+  check_walk("straight", 100, 0.005);
+  check_walk("straight", 200, 0.005);
+}
+
+// In a turning step the yaw blends into the pitch (src/sim/walk_motion.cpp): the crossing moves.
+TEST(GaitEventDetector, SimulatedRectangleWithTurns) { check_walk("rectangle", 100, 0.020); }
+
+TEST(GaitEventDetector, StandingStillGivesNoStride) {
+  GaitEventDetector d;
+  ImuSample s;
+  s.accel_b = {0, 0, 9.81};
+  for (int i = 0; i < 1000; ++i) {
+    s.t_s = i * 0.01;
+    EXPECT_FALSE(d.update(s, true));
+  }
+  EXPECT_EQ(d.strides(), 0u);
+}
+
+TEST(GaitEventDetector, NonFiniteSamplesAreSkippedButCounted) {
+  const auto sim = footnav::sim::simulate("straight", 5, 100);
+  ASSERT_TRUE(sim.ok());
+  std::vector<ImuSample> samples = sim.simulation.samples;
+  const std::vector<Emitted> clean = run(samples);
+  // A NaN in a stance sample: the same strides, with the same sample indices.
+  samples[10].gyro_b.x = std::numeric_limits<real>::quiet_NaN();
+  const std::vector<Emitted> dirty = run(samples);
+  ASSERT_EQ(dirty.size(), clean.size());
+  for (size_t k = 0; k < clean.size(); ++k) {
+    EXPECT_EQ(dirty[k].stride.ic_sample, clean[k].stride.ic_sample);
+    EXPECT_EQ(dirty[k].stride.tc_sample, clean[k].stride.tc_sample);
+  }
+}
+
+TEST(GaitEventDetector, ResetForgetsTheStrides) {
+  const auto sim = footnav::sim::simulate("straight", 5, 100);
+  ASSERT_TRUE(sim.ok());
+  GaitEventDetector d;
+  EskfTracker tracker;
+  for (const ImuSample& s : sim.simulation.samples) d.update(s, tracker.push(s).pose.stance);
+  EXPECT_GT(d.strides(), 0u);
+  d.reset();
+  EXPECT_EQ(d.strides(), 0u);
+}
