@@ -1,7 +1,10 @@
 # footnav::eval: error metrics against every kind of truth, manifest evaluation.
 add_library(footnav_eval
   alignment.cpp
+  detected_gait_events.cpp
   evaluate.cpp
+  gait_event_metrics.cpp
+  gait_event_truth.cpp
   manifest.cpp
   metrics.cpp
   results.cpp

@@ -172,6 +172,24 @@ Result<Manifest> parse_manifest(std::string_view text, const std::string& file_n
         e.truth.push_back(std::move(t));
       }
     }
+    const auto events = r.find("gait_events");
+    if (events != r.end()) {
+      const std::string at = where + ".gait_events";
+      if (!events->is_object()) return R::failure(at + ": expected an object");
+      const Checker g(*events, at);
+      std::string events_path;
+      if (!g.string_field("source", &e.gait_events.source, true, &error) ||
+          !g.string_field("path", &events_path, true, &error) ||
+          !g.string_field("foot", &e.gait_events.foot, true, &error)) {
+        return R::failure(error);
+      }
+      if (e.gait_events.source != "ipol-json" && e.gait_events.source != "gaitmap-stride-events-csv")
+        return R::failure(at + ": `source` `" + e.gait_events.source +
+                          "`, expected `ipol-json` or `gaitmap-stride-events-csv`");
+      if (e.gait_events.foot != "left" && e.gait_events.foot != "right")
+        return R::failure(at + ": `foot` `" + e.gait_events.foot + "`, expected `left` or `right`");
+      e.gait_events.path = base_dir / events_path;
+    }
     m.recordings.push_back(std::move(e));
   }
   return R::success(std::move(m));

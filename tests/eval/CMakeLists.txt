@@ -1,11 +1,16 @@
 # tests of footnav::eval
 footnav_add_test(eval_metrics_test metrics_test.cpp alignment_test.cpp stance_test.cpp
-  sim_truth_test.cpp)
+  sim_truth_test.cpp gait_event_metrics_test.cpp)
 target_link_libraries(eval_metrics_test PRIVATE footnav::eval)
 
 footnav_add_test(eval_files_test manifest_test.cpp truth_files_test.cpp evaluate_test.cpp
   results_test.cpp)
 target_link_libraries(eval_files_test PRIVATE footnav::eval nlohmann_json::nlohmann_json)
+
+# Annotated gait events: the two sources, the manifest field, a real Xsens walk (skips without
+# FOOTNAV_DATA).
+footnav_add_test(eval_gait_events_test gait_event_truth_test.cpp)
+target_link_libraries(eval_gait_events_test PRIVATE footnav::eval)
 
 # The real manifest end to end (skips without FOOTNAV_DATA).
 footnav_add_test(eval_manifest_run_test manifest_run_test.cpp)

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "footnav/eval/gait_event_truth.hpp"
 #include "footnav/eval/result.hpp"
 
 namespace footnav::eval {
@@ -32,6 +33,7 @@ struct RecordingEntry {
   std::string format;          ///< an io format name, e.g. xio-ngimu-csv
   std::string sensor;          ///< gaitmap-csv: left_sensor or right_sensor; else empty
   std::vector<TruthEntry> truth;
+  GaitEventsTruth gait_events;  ///< annotated gait events; source empty when none
 };
 
 struct Manifest {
