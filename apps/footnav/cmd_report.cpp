@@ -143,6 +143,10 @@ int run_report(ReportArgs a) {
       data.footprints = &manifest_truth.footprints;
       data.footprints_label = manifest_truth.footprints_label;
     }
+    if (!manifest_truth.gait_events.ic_s.empty() || !manifest_truth.gait_events.tc_s.empty()) {
+      data.gait_events = &manifest_truth.gait_events;
+      data.gait_events_label = manifest_truth.gait_events_label;
+    }
     data.closed_loop_truth = manifest_truth.closed_loop;
   }
   const std::string html = report::html_report(data);

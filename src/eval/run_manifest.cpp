@@ -41,21 +41,6 @@ RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeli
   return result_of_tracked(recording, samples, pipeline::track(samples, options));
 }
 
-namespace {
-
-/// The recording's sample period: the median interval, so that lost packets do not count.
-double median_period_s(const std::vector<core::ImuSample>& samples) {
-  std::vector<double> dt;
-  dt.reserve(samples.size());
-  for (size_t i = 1; i < samples.size(); ++i)
-    if (samples[i].t_s > samples[i - 1].t_s) dt.push_back(samples[i].t_s - samples[i - 1].t_s);
-  if (dt.empty()) return 0;
-  std::nth_element(dt.begin(), dt.begin() + long(dt.size() / 2), dt.end());
-  return dt[dt.size() / 2];
-}
-
-}  // namespace
-
 RecordingResult result_of_tracked(const RecordingEntry& recording, const std::vector<core::ImuSample>& samples,
                                   const pipeline::TrackResult& tracked) {
   RecordingResult out;
@@ -75,7 +60,8 @@ RecordingResult result_of_tracked(const RecordingEntry& recording, const std::ve
                  {"steps", double(tracked.steps.size())}};
   out.metrics.insert(out.metrics.end(), metrics.value.begin(), metrics.value.end());
   if (!recording.gait_events.source.empty()) {
-    Result<GaitEventTimes> truth = read_gait_event_truth(recording.gait_events, median_period_s(samples));
+    Result<GaitEventTimes> truth = read_gait_event_truth(
+        recording.gait_events, median_period_s(samples, [](const core::ImuSample& x) { return x.t_s; }));
     if (!truth) {
       out.error = truth.error;
       return out;

@@ -128,7 +128,10 @@ std::string html_report(const ReportData& d) {
   out += "\n<h2>Heading</h2>\n";
   out += heading_svg(r, 900, 260);
   out += "\n<h2>Gait segmentation</h2>\n";
-  out += gait_svg(r, d.gait, 0, 0, 900, 340, "gait");
+  if (d.gait_events)
+    out += "<p class=\"meta\">" + xml_escape(d.gait_events_label) +
+           ": initial contacts solid, terminal contacts dashed</p>";
+  out += gait_svg(r, d.gait, 0, 0, 900, 340, "gait", d.gait_events);
   if (!r.steps.empty() && !r.poses.empty()) {
     // A closer look where the walk starts: single steps are visible there.
     const double t0 = r.poses.front().t_s;
@@ -136,7 +139,7 @@ std::string html_report(const ReportData& d) {
     const double b = std::min(r.poses.back().t_s - t0, a + 15);
     if (b - a < 0.8 * s.duration_s) {
       out += fmt::format("<p class=\"meta\">detail: {} s to {} s</p>", num(a), num(b));
-      out += gait_svg(r, d.gait, a, b, 900, 340, "gait-detail");
+      out += gait_svg(r, d.gait, a, b, 900, 340, "gait-detail", d.gait_events);
     }
   }
 

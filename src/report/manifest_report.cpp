@@ -93,6 +93,10 @@ ManifestReport run_manifest_report(const eval::Manifest& manifest, const std::st
       data.footprints = &drawn.footprints;
       data.footprints_label = drawn.footprints_label;
     }
+    if (!drawn.gait_events.ic_s.empty() || !drawn.gait_events.tc_s.empty()) {
+      data.gait_events = &drawn.gait_events;
+      data.gait_events_label = drawn.gait_events_label;
+    }
     data.closed_loop_truth = drawn.closed_loop;
     data.warnings = rec.value().stats.warnings;
     if (data.warnings.size() > 20) data.warnings.resize(20);

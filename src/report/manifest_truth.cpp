@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "footnav/eval/alignment.hpp"
+#include "footnav/eval/gait_event_truth.hpp"
 #include "footnav/eval/metrics.hpp"
 #include "footnav/eval/stance.hpp"
 #include "footnav/eval/truth_files.hpp"
@@ -80,6 +81,13 @@ eval::Result<DrawnTruth> manifest_truth_for_drawing(const eval::RecordingEntry& 
       out.footprints = footprints_on_estimate(
           gcp.value, eval::stance_positions(result.poses, result.steps), &out.footprints_label);
     }
+  }
+  if (!recording.gait_events.source.empty()) {
+    const double period_s = eval::median_period_s(result.poses, [](const core::Pose& p) { return p.t_s; });
+    eval::Result<eval::GaitEventTimes> events = eval::read_gait_event_truth(recording.gait_events, period_s);
+    if (!events) return R::failure(events.error);
+    out.gait_events = std::move(events.value);
+    out.gait_events_label = "annotated contacts (" + recording.gait_events.source + ")";
   }
   return R::success(std::move(out));
 }

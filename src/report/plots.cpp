@@ -374,16 +374,39 @@ std::string eskf_gait_panel(const pipeline::TrackResult& result, double t_lo, do
 
 }  // namespace
 
+/// Annotated contacts as marks across the plot area (left 56, width w - 70, as the panels):
+/// initial contacts solid, terminal contacts dashed; times on the recording's clock.
+std::string gait_event_marks(const eval::GaitEventTimes& events, double t0, double t_lo, double t_hi, double w,
+                             double h) {
+  const double left = 56, width = w - 70;
+  std::string out = R"(<g class="gait-events" stroke-width="1">)";
+  const auto marks = [&](const std::vector<double>& times, const char* cls, const char* style) {
+    for (double t : times) {
+      const double x = t - t0;
+      if (!(x >= t_lo && x <= t_hi)) continue;
+      out += fmt::format(R"(<line class="{0}" x1="{2}" y1="38" x2="{2}" y2="{3}" {1}/>)", cls, style,
+                         num(left + (x - t_lo) / (t_hi - t_lo) * width), num(h - 30));
+    }
+  };
+  marks(events.ic_s, "truth-ic", R"(stroke="#8a2be2" stroke-opacity="0.7")");
+  marks(events.tc_s, "truth-tc", R"(stroke="#e08a00" stroke-opacity="0.7" stroke-dasharray="3 3")");
+  return out + "</g>";
+}
+
 std::string gait_svg(const pipeline::TrackResult& result, const core::GaitDetectorSettings& gait,
-                     double t_lo, double t_hi, double w, double h, const std::string& id) {
+                     double t_lo, double t_hi, double w, double h, const std::string& id,
+                     const eval::GaitEventTimes* events) {
   std::string out = svg_open(w, h, id, "plot gait");
   if (!has_diagnostics(result))
     return out + R"(<text x="10" y="20" font-size="12">no diagnostics recorded</text></svg>)";
   const double t0 = result.poses.front().t_s;
   const size_t n = result.poses.size();
   if (!(t_hi > t_lo)) t_lo = 0, t_hi = std::max(1e-3, result.poses.back().t_s - t0);
-  if (diagnostics_kind(result) == pipeline::DiagnosticsKind::kEskf)
-    return eskf_gait_panel(result, t_lo, t_hi, w, h, std::move(out));
+  if (diagnostics_kind(result) == pipeline::DiagnosticsKind::kEskf) {
+    out = eskf_gait_panel(result, t_lo, t_hi, w, h, std::move(out));
+    if (events) out.insert(out.size() - 6, gait_event_marks(*events, t0, t_lo, t_hi, w, h));  // before </svg>
+    return out;
+  }
   std::vector<double> t(n), a(n), g(n);
   for (size_t i = 0; i < n; ++i) {
     t[i] = result.poses[i].t_s - t0;
@@ -425,6 +448,7 @@ std::string gait_svg(const pipeline::TrackResult& result, const core::GaitDetect
          {{"filtered square", R"(stroke="#1f5fbf" stroke-width="2")"},
           {"threshold", R"(stroke="#d22" stroke-dasharray="6 3")"},
           {"stance (Eq. 11)", R"(stroke="#2a2" stroke-opacity="0.4" stroke-width="8")"}});
+  if (events) out += gait_event_marks(*events, t0, t_lo, t_hi, w, h);
   return out + "</svg>";
 }
 

@@ -132,4 +132,23 @@ TEST_F(CliReport, EvalHtmlReportsDrawTheManifestsTruth) {
   EXPECT_FALSE(fs::exists(dir_ / "nope.html"));
 }
 
+TEST_F(CliReport, ManifestReportMarksTheAnnotatedContacts) {
+  const std::string data = footnav::test::data_dir();
+  if (data.empty()) GTEST_SKIP() << "shared datasets absent";
+  // The Xsens walk 9-4's left foot: 14 annotated footsteps, each a terminal and an initial
+  // contact, all within the whole-walk gait plot (and some again in its detail).
+  const fs::path manifest = dir_ / "events_manifest.json";
+  std::ofstream(manifest) << R"({"schema": "footnav-manifest/1", "recordings": [
+    {"id": "xsens", "path": ")" << data << R"(/ipol-xsens/9-4_lf.txt", "format": "xsens-txt",
+     "gait_events": {"source": "ipol-json", "path": ")" << data << R"(/ipol-xsens/9-4.json", "foot": "left"},
+     "truth": [{"kind": "strides", "count": 14}]}]})";
+  const fs::path page = dir_ / "events.html";
+  ASSERT_EQ(run("report --manifest " + manifest.string() + " --id xsens -q -o " + page.string()), 0);
+  const std::string html = slurp(page);
+  EXPECT_GE(count(html, "class=\"truth-ic\""), 14u);
+  EXPECT_GE(count(html, "class=\"truth-tc\""), 14u);
+  EXPECT_LE(count(html, "class=\"truth-ic\""), 28u);
+  EXPECT_NE(html.find("annotated contacts (ipol-json)"), std::string::npos);
+}
+
 }  // namespace

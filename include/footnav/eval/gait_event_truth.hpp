@@ -8,8 +8,10 @@
 // period.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "footnav/eval/gait_event_metrics.hpp"
 #include "footnav/eval/result.hpp"
@@ -22,6 +24,21 @@ struct GaitEventsTruth {
   std::filesystem::path path;  ///< resolved against the manifest's folder
   std::string foot;            ///< left or right
 };
+
+/// A recording's sample period from its samples (time_of(sample) gives a sample's time): the
+/// median interval, so that lost packets do not count; 0 for fewer than two distinct times.
+template <class Samples, class TimeOf>
+double median_period_s(const Samples& samples, TimeOf time_of) {
+  std::vector<double> dt;
+  dt.reserve(samples.size());
+  for (size_t i = 1; i < samples.size(); ++i) {
+    const double d = time_of(samples[i]) - time_of(samples[i - 1]);
+    if (d > 0) dt.push_back(d);
+  }
+  if (dt.empty()) return 0;
+  std::nth_element(dt.begin(), dt.begin() + long(dt.size() / 2), dt.end());
+  return dt[dt.size() / 2];
+}
 
 /// ipol-json: `LeftFootEvents` / `RightFootEvents`, [terminal contact, initial contact] per
 /// footstep; its scope is `TrialBoundaries` widened to every labelled footstep, plus the

@@ -12,6 +12,7 @@
 
 #include "footnav/core/detectors/gait_detector.hpp"
 #include "footnav/eval/metrics.hpp"
+#include "footnav/eval/gait_event_metrics.hpp"
 #include "footnav/eval/trajectory.hpp"
 #include "footnav/pipeline/track.hpp"
 
@@ -28,6 +29,8 @@ struct ReportData {
   std::string truth_label;                        ///< e.g. the truth file
   const std::vector<core::Vec3>* footprints = nullptr;  ///< measured on the floor, in the estimate's frame, or null
   std::string footprints_label;                   ///< how they were aligned
+  const eval::GaitEventTimes* gait_events = nullptr;  ///< annotated contacts (recording's clock), or null
+  std::string gait_events_label;                  ///< where they come from
   bool closed_loop_truth = false;                 ///< the walk is known to return to its start
   eval::MetricList metrics;                       ///< errors against the truth
   std::vector<std::string> warnings;              ///< from the reader

@@ -10,6 +10,7 @@
 
 #include "footnav/core/detectors/gait_detector.hpp"
 #include "footnav/eval/trajectory.hpp"
+#include "footnav/eval/gait_event_metrics.hpp"
 #include "footnav/pipeline/track.hpp"
 #include "footnav/report/floors.hpp"
 
@@ -43,10 +44,11 @@ std::string heading_svg(const pipeline::TrackResult& result, double width_px = 7
 /// The stance detector's figures on log axes, with the stance intervals shaded, between t_lo_s
 /// and t_hi_s (s since the first sample; t_hi_s <= t_lo_s: the whole walk): for the paper's
 /// chain a_f^2 and w_f^2 against T_a and T_w (C1, C2), for an ESKF method the zero-velocity
-/// statistic T against the threshold in force. A title in the plot says which.
+/// statistic T against the threshold in force. A title in the plot says which. `events` (may be
+/// null): annotated contacts on the recording's clock, drawn as marks over the plot.
 std::string gait_svg(const pipeline::TrackResult& result, const core::GaitDetectorSettings& gait,
                      double t_lo_s, double t_hi_s, double width_px = 720, double height_px = 340,
-                     const std::string& id = "gait");
+                     const std::string& id = "gait", const eval::GaitEventTimes* events = nullptr);
 
 /// The stance positions (stance 0 = first pose, then each step's end).
 std::vector<core::Vec3> stances(const pipeline::TrackResult& result);
