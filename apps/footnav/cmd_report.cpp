@@ -135,19 +135,7 @@ int run_report(ReportArgs a) {
     }
     manifest_truth = std::move(drawn_truth.value);
     data.truth_label = a.manifest + ", " + entry->id;
-    if (!manifest_truth.track.empty()) {
-      data.truth = &manifest_truth.track;
-      data.truth_label += ": " + manifest_truth.track_label;
-    }
-    if (!manifest_truth.footprints.empty()) {
-      data.footprints = &manifest_truth.footprints;
-      data.footprints_label = manifest_truth.footprints_label;
-    }
-    if (!manifest_truth.gait_events.ic_s.empty() || !manifest_truth.gait_events.tc_s.empty()) {
-      data.gait_events = &manifest_truth.gait_events;
-      data.gait_events_label = manifest_truth.gait_events_label;
-    }
-    data.closed_loop_truth = manifest_truth.closed_loop;
+    report::draw_truth_on_report(manifest_truth, &data);
   }
   const std::string html = report::html_report(data);
   auto w = io::AtomicFileWriter::open(a.output);

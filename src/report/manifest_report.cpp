@@ -85,19 +85,7 @@ ManifestReport run_manifest_report(const eval::Manifest& manifest, const std::st
     // The truths over the estimate; a truth that cannot be drawn already failed the metrics.
     DrawnTruth drawn;
     if (auto t = manifest_truth_for_drawing(entry, tracked)) drawn = std::move(t.value);
-    if (!drawn.track.empty()) {
-      data.truth = &drawn.track;
-      data.truth_label = drawn.track_label;
-    }
-    if (!drawn.footprints.empty()) {
-      data.footprints = &drawn.footprints;
-      data.footprints_label = drawn.footprints_label;
-    }
-    if (!drawn.gait_events.ic_s.empty() || !drawn.gait_events.tc_s.empty()) {
-      data.gait_events = &drawn.gait_events;
-      data.gait_events_label = drawn.gait_events_label;
-    }
-    data.closed_loop_truth = drawn.closed_loop;
+    draw_truth_on_report(drawn, &data);
     data.warnings = rec.value().stats.warnings;
     if (data.warnings.size() > 20) data.warnings.resize(20);
     const std::string file = safe_file_name(entry.id) + ".html";

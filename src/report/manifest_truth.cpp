@@ -60,6 +60,22 @@ std::vector<core::Vec3> footprints_on_estimate(const eval::Footprints& gcp,
 
 }  // namespace
 
+void draw_truth_on_report(const DrawnTruth& truth, ReportData* data) {
+  if (!truth.track.empty()) {
+    data->truth = &truth.track;
+    data->truth_label += (data->truth_label.empty() ? "" : ": ") + truth.track_label;
+  }
+  if (!truth.footprints.empty()) {
+    data->footprints = &truth.footprints;
+    data->footprints_label = truth.footprints_label;
+  }
+  if (!truth.gait_events.ic_s.empty() || !truth.gait_events.tc_s.empty()) {
+    data->gait_events = &truth.gait_events;
+    data->gait_events_label = truth.gait_events_label;
+  }
+  data->closed_loop_truth = truth.closed_loop;
+}
+
 eval::Result<DrawnTruth> manifest_truth_for_drawing(const eval::RecordingEntry& recording,
                                                     const pipeline::TrackResult& result) {
   using R = eval::Result<DrawnTruth>;

@@ -15,6 +15,7 @@
 #include "footnav/eval/result.hpp"
 #include "footnav/eval/trajectory.hpp"
 #include "footnav/pipeline/track.hpp"
+#include "footnav/report/html_report.hpp"
 
 namespace footnav::report {
 
@@ -27,6 +28,10 @@ struct DrawnTruth {
   eval::GaitEventTimes gait_events;    ///< annotated contacts on the recording's clock, or empty
   std::string gait_events_label;       ///< where they come from
 };
+
+/// Points the report at the truths it has (which must outlive it): the track (its label added to
+/// the report's truth label), the footprints, the annotated gait events, the loop.
+void draw_truth_on_report(const DrawnTruth& truth, ReportData* data);
 
 /// The drawable truths of `recording`; a truth file that cannot be read is an error naming it.
 eval::Result<DrawnTruth> manifest_truth_for_drawing(const eval::RecordingEntry& recording,
