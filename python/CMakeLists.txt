@@ -27,7 +27,7 @@ pybind11_add_module(footnav_python MODULE
 )
 set_target_properties(footnav_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${FOOTNAV_PY_PACKAGE})
-target_link_libraries(footnav_python PRIVATE footnav::core footnav::pipeline footnav::io footnav::eval
+target_link_libraries(footnav_python PRIVATE footnav::core footnav::pipeline footnav::io footnav::eval footnav::report
   Python3::NumPy)
 
 # The pure-Python part of the package, copied beside the compiled module.

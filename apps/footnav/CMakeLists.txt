@@ -9,7 +9,6 @@ add_executable(footnav
   cmd_stream.cpp
   cmd_track.cpp
   json_output.cpp
-  map_output.cpp
   reader_options.cpp
   serial_port.cpp
   stream_decoder.cpp

@@ -9,12 +9,12 @@
 #include "footnav/pipeline/settings_fields.hpp"
 #include "footnav/pipeline/stream_track.hpp"
 #include "footnav/pipeline/track.hpp"
+#include "footnav/report/map_collector.hpp"
 #include "footnav/io/read_ahead.hpp"
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/io/utc_time.hpp"
 #include "footnav/report/plots.hpp"
 #include "json_output.hpp"
-#include "map_output.hpp"
 #include "reader_options.hpp"
 
 namespace footnav::app {
@@ -49,7 +49,7 @@ class OutputSink : public pipeline::TrackSink {
   std::optional<io::TrajectoryCsvWriter> trajectory;
   std::optional<io::StepsCsvWriter> steps;
   pipeline::TrackResult* keep = nullptr;
-  std::optional<MapCollector> map;
+  std::optional<report::MapCollector> map;
 
   void pose(uint64_t, const core::Pose& p) override {
     if (trajectory) trajectory->add(p);
@@ -152,8 +152,13 @@ int run_track(const TrackArgs& a) {
       return 1;
     }
   }
-  if (maps && !write_maps(sink.map->finish(a.input, start_utc_s), origin, a.geojson_path, a.gpx_path))
-    return 1;
+  if (maps) {
+    if (io::Status st = report::write_maps(sink.map->finish(a.input, start_utc_s), origin, a.geojson_path, a.gpx_path);
+        !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
   if (!a.plot_path.empty()) {
     kept.summary = summary_figures;
     auto w = io::AtomicFileWriter::open(a.plot_path);

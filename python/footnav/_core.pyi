@@ -1,6 +1,6 @@
 # Type stubs of the compiled module (python/src/module.cpp). Units: SI; frames: ENU world,
 # body frame of the sensor; quaternions q_b_to_w, Hamilton, w x y z.
-from typing import Any, Callable, Optional, Union
+from typing import Any, Callable, Optional, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -80,6 +80,11 @@ def track(
     method: str = "eskf",
     *,
     check_finite: bool = True,
+    geojson: Optional[str] = None,
+    gpx: Optional[str] = None,
+    origin: Optional[Union[str, Tuple[float, ...]]] = None,
+    start_utc_s: float = 0.0,
+    map_name: str = "footnav track",
     **settings: Any,
 ) -> TrackResult:
     """Tracks a whole recording: t (N,) s, accel (N, 3) m/s^2, gyro (N, 3) rad/s, mag (N, 3) uT

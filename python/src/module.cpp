@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 
 #include "arrays.hpp"
@@ -13,6 +14,8 @@
 #include "footnav/eval/run_manifest.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "footnav/pipeline/track.hpp"
+#include "footnav/report/map_collector.hpp"
+#include "footnav/io/geo.hpp"
 #include "manifest.hpp"
 #include "results.hpp"
 #include "settings.hpp"
@@ -42,9 +45,55 @@ pipeline::TrackResult run_track(const std::vector<core::ImuSample>& samples,
   return r;
 }
 
+/// The map files of a track, as `footnav track --geojson/--gpx --origin` writes them. origin:
+/// "LAT,LON[,NORTH_DEG]" or a tuple of those numbers.
+struct MapRequest {
+  std::string geojson, gpx;
+  io::MapOrigin origin;
+  double start_utc_s = 0;
+  std::string name;
+  bool wanted() const { return !geojson.empty() || !gpx.empty(); }
+};
+
+MapRequest map_request(py::handle geojson, py::handle gpx, py::handle origin, double start_utc_s,
+                       const std::string& name) {
+  MapRequest m;
+  if (!geojson.is_none()) m.geojson = py::cast<std::string>(py::str(geojson));
+  if (!gpx.is_none()) m.gpx = py::cast<std::string>(py::str(gpx));
+  m.start_utc_s = start_utc_s;
+  m.name = name;
+  if (!m.wanted()) return m;
+  if (origin.is_none()) throw py::value_error("geojson and gpx need origin=(lat_deg, lon_deg[, north_deg])");
+  std::string text;
+  if (py::isinstance<py::str>(origin)) {
+    text = py::cast<std::string>(origin);
+  } else {
+    for (py::handle v : origin) {
+      char number[32];
+      std::snprintf(number, sizeof number, "%.17g", py::cast<double>(v));
+      text += (text.empty() ? "" : ",") + std::string(number);
+    }
+  }
+  std::string error;
+  if (!io::parse_map_origin(text, &m.origin, &error)) throw py::value_error("origin: " + error);
+  return m;
+}
+
+void write_maps_of(const pipeline::TrackResult& r, const MapRequest& m) {
+  if (!m.wanted()) return;
+  report::MapCollector maps;
+  for (const core::Pose& p : r.poses) maps.pose(p);
+  for (const core::StepEvent& s : r.steps) maps.step(s);
+  if (io::Status st = report::write_maps(maps.finish(m.name, m.start_utc_s), m.origin, m.geojson, m.gpx); !st.ok())
+    throw py::value_error(st.error().to_string());
+}
+
 PyTrackResult track(py::handle t, py::handle accel, py::handle gyro, py::handle mag,
-                    const std::string& method, bool check_finite, const py::kwargs& settings) {
+                    const std::string& method, bool check_finite, py::handle geojson, py::handle gpx,
+                    py::handle origin, double start_utc_s, const std::string& map_name,
+                    const py::kwargs& settings) {
   const pipeline::TrackOptions options = options_of(method, settings);
+  const MapRequest maps = map_request(geojson, gpx, origin, start_utc_s, map_name);
   // The tracker reads the arrays in place: no vector of samples is built.
   const SampleArrays arrays(t, accel, gyro, mag, check_finite);
   pipeline::TrackResult r;
@@ -53,6 +102,7 @@ PyTrackResult track(py::handle t, py::handle accel, py::handle gyro, py::handle 
     r = pipeline::track(arrays.size(), [&arrays](size_t i, core::ImuSample* s) { arrays.at(i, s); }, options);
   }
   if (!r.error.empty()) throw py::value_error(r.error);
+  write_maps_of(r, maps);
   return make_result(method, std::move(r.poses), r.steps, r.summary);
 }
 
@@ -169,7 +219,9 @@ A recording as footnav reads it, in SI units and the sensor's body frame:
       });
 
   m.def("track", &track, py::arg("t"), py::arg("accel"), py::arg("gyro"), py::arg("mag") = py::none(),
-        py::arg("method") = pipeline::default_method(), py::kw_only(), py::arg("check_finite") = true, R"doc(
+        py::arg("method") = pipeline::default_method(), py::kw_only(), py::arg("check_finite") = true,
+        py::arg("geojson") = py::none(), py::arg("gpx") = py::none(), py::arg("origin") = py::none(),
+        py::arg("start_utc_s") = 0.0, py::arg("map_name") = "footnav track", R"doc(
 Tracks a whole recording in C++ and returns a footnav.TrackResult.
 
 t (N,) s; accel (N, 3) m/s^2, specific force in the body frame (+g up at rest); gyro (N, 3)
@@ -182,6 +234,10 @@ settings: keyword arguments named as the C++ settings fields, nested ones joined
 (gait_accel_threshold_mps2_sq, heading_kp, ...); footnav.default_settings(method) lists them
 with their defaults. Also use_magnetometer, smooth and mag_calibration (the dict written by
 `footnav calibrate-mag`). Unknown names, wrong shapes and bad values raise ValueError.
+geojson, gpx: paths of map files to write, as `footnav track --geojson/--gpx` does (docs/maps.md);
+they need origin, (lat_deg, lon_deg[, north_deg]) or "LAT,LON[,NORTH_DEG]": where the walk
+started. start_utc_s: the UTC time of t = 0 (s since 1970) for the GPX times; map_name: the
+track's name in the files.
 )doc");
   m.def("_core_seconds", &core_seconds, py::arg("t"), py::arg("accel"), py::arg("gyro"),
         py::arg("mag") = py::none(), py::arg("method") = pipeline::default_method(),

@@ -99,3 +99,29 @@ def test_default_method_is_the_cli_default(data_dir, footnav_bin, tmp_path):
     assert res.method == res.summary["method"] == doc["method"] == footnav.DEFAULT_METHOD
     assert footnav.Tracker().method == footnav.DEFAULT_METHOD
     assert res.summary == {k: v for k, v in doc.items() if k not in ("input", "smoother_bytes")}
+
+
+def test_maps_are_the_clis_maps(data_dir, footnav_bin, tmp_path):
+    # footnav.track(geojson=, gpx=, origin=) writes the very files `footnav track --geojson --gpx
+    # --origin` writes, for the same recording, name and origin.
+    path = recording(data_dir, "xio-gait-tracking/short_walk.csv")
+    cli_json, cli_gpx = tmp_path / "cli.geojson", tmp_path / "cli.gpx"
+    subprocess.run([footnav_bin, "track", path, "-q", "--geojson", str(cli_json), "--gpx", str(cli_gpx),
+                    "--origin", "49.0069,8.4037,30"], check=True, capture_output=True, timeout=120)
+    rec = footnav.read(path)
+    py_json, py_gpx = tmp_path / "py.geojson", tmp_path / "py.gpx"
+    footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, geojson=str(py_json), gpx=py_gpx,
+                  origin=(49.0069, 8.4037, 30), map_name=path)
+    assert py_json.read_bytes() == cli_json.read_bytes()
+    assert py_gpx.read_bytes() == cli_gpx.read_bytes()
+    doc = json.loads(py_json.read_text())
+    assert doc["type"] == "FeatureCollection" and len(doc["features"]) > 10
+    # The origin as text works alike; a map without an origin, or a bad one, is a ValueError.
+    footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, geojson=str(tmp_path / "t.geojson"),
+                  origin="49.0069,8.4037,30", map_name=path)
+    assert (tmp_path / "t.geojson").read_bytes() == cli_json.read_bytes()
+    with pytest.raises(ValueError, match="origin"):
+        footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, geojson=str(tmp_path / "x.geojson"))
+    with pytest.raises(ValueError, match="origin"):
+        footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, geojson=str(tmp_path / "y.geojson"), origin=(99, 8))
+    assert not (tmp_path / "x.geojson").exists() and not (tmp_path / "y.geojson").exists()

@@ -10,6 +10,7 @@ add_library(footnav_report
   html_report.cpp
   manifest_report.cpp
   manifest_truth.cpp
+  map_collector.cpp
   plots.cpp
   progress_bar.cpp
   svg.cpp

@@ -1,6 +1,6 @@
-// The map files of footnav track (--geojson, --gpx): what they need is gathered from the
-// tracker's output as it comes, thinned so that an hour's walk stays a few MB, and written at
-// the end.
+// The map files of a track (footnav track --geojson / --gpx, Python's footnav.track(geojson=,
+// gpx=)): what they need is gathered from the tracker's output as it comes, thinned so that an
+// hour's walk stays a few MB, and written at the end.
 #pragma once
 
 #include <string>
@@ -11,7 +11,7 @@
 #include "footnav/io/geo.hpp"
 #include "footnav/io/map_track.hpp"
 
-namespace footnav::app {
+namespace footnav::report {
 
 class MapCollector {
  public:
@@ -32,8 +32,8 @@ class MapCollector {
   bool have_last_ = false, last_kept_ = false, in_swing_ = false;
 };
 
-/// Writes the files asked for (empty path: not wanted); prints the first error and returns false.
-bool write_maps(const io::MapTrack& track, const io::MapOrigin& origin, const std::string& geojson_path,
-                const std::string& gpx_path);
+/// Writes the files asked for (empty path: not wanted); the first error stops it.
+io::Status write_maps(const io::MapTrack& track, const io::MapOrigin& origin, const std::string& geojson_path,
+                      const std::string& gpx_path);
 
-}  // namespace footnav::app
+}  // namespace footnav::report

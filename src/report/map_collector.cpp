@@ -1,13 +1,12 @@
-#include "map_output.hpp"
+#include "footnav/report/map_collector.hpp"
 
 #include <cmath>
 
 #include "footnav/io/geojson_writer.hpp"
 #include "footnav/io/gpx_writer.hpp"
 #include "footnav/report/floors.hpp"
-#include "reader_options.hpp"
 
-namespace footnav::app {
+namespace footnav::report {
 
 namespace {
 
@@ -23,15 +22,15 @@ void assign_floors(io::MapTrack* track, double t0_s, double z0_m) {
     t.push_back(s.t_end_s);
     z.push_back(s.z_m);
   }
-  if (!report::changes_height(z)) {
+  if (!changes_height(z)) {
     for (io::MapStep& s : track->steps) s.floor = 0;
     return;
   }
-  const std::vector<report::Floor> floors = report::detect_floors(t, z);
+  const std::vector<Floor> floors = detect_floors(t, z);
   if (floors.empty()) return;
   auto floor_at = [&](double t_s) -> int {
     for (size_t f = 0; f < floors.size(); ++f)
-      for (const report::FloorVisit& v : floors[f].visits)
+      for (const FloorVisit& v : floors[f].visits)
         if (t_s >= v.t_start_s && t_s <= v.t_end_s) return int(f);
     return -1;
   };
@@ -83,22 +82,14 @@ io::MapTrack MapCollector::finish(const std::string& name, double start_utc_s) {
   return std::move(track_);
 }
 
-bool write_maps(const io::MapTrack& track, const io::MapOrigin& origin, const std::string& geojson_path,
-                const std::string& gpx_path) {
+io::Status write_maps(const io::MapTrack& track, const io::MapOrigin& origin, const std::string& geojson_path,
+                      const std::string& gpx_path) {
   const io::LocalTangentPlane plane(origin);
-  if (!geojson_path.empty()) {
-    if (auto st = io::write_geojson(geojson_path, track, plane); !st.ok()) {
-      print_error(st.error().to_string());
-      return false;
-    }
-  }
-  if (!gpx_path.empty()) {
-    if (auto st = io::write_gpx(gpx_path, track, plane); !st.ok()) {
-      print_error(st.error().to_string());
-      return false;
-    }
-  }
-  return true;
+  if (!geojson_path.empty())
+    if (io::Status st = io::write_geojson(geojson_path, track, plane); !st.ok()) return st;
+  if (!gpx_path.empty())
+    if (io::Status st = io::write_gpx(gpx_path, track, plane); !st.ok()) return st;
+  return {};
 }
 
-}  // namespace footnav::app
+}  // namespace footnav::report
