@@ -13,7 +13,7 @@ if(NOT pybind11_FOUND)
 endif()
 
 # The libraries are static; a shared module needs them position independent.
-set_target_properties(footnav_core footnav_pipeline footnav_io footnav_eval footnav_sim
+set_target_properties(footnav_core footnav_pipeline footnav_io footnav_eval footnav_sim footnav_report
   PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(FOOTNAV_PY_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/footnav)
