@@ -17,6 +17,8 @@ add_library(footnav_core
   detectors/zero_velocity_detector.cpp
   # gait events
   gait/gait_event_detector.cpp
+  gait/stride_parameters.cpp
+  gait/gait_analyzer.cpp
   # the paper's chain
   paper/ahrs.cpp
   paper/heading_fusion.cpp

@@ -11,7 +11,7 @@ std::vector<core::GaitStride> detect_gait_strides(const std::vector<core::ImuSam
   auto detector = std::make_unique<core::GaitEventDetector>(settings);  // its ring is a few kB
   const size_t n = std::min(samples.size(), poses.size());
   for (size_t i = 0; i < n; ++i)
-    if (detector->update(samples[i], poses[i].stance)) out.push_back(detector->stride());
+    if (detector->update(samples[i], poses[i])) out.push_back(detector->stride());
   return out;
 }
 

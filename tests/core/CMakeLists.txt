@@ -23,5 +23,5 @@ footnav_add_test(footnav_eskf_tests test_eskf.cpp test_compass.cpp)
 target_link_libraries(footnav_eskf_tests PRIVATE footnav::core footnav::sim)
 
 # Gait events per stride on simulated walks (the simulator's truth knows the contacts).
-footnav_add_test(footnav_gait_event_tests test_gait_event_detector.cpp)
+footnav_add_test(footnav_gait_event_tests test_gait_event_detector.cpp test_stride_parameters.cpp)
 target_link_libraries(footnav_gait_event_tests PRIVATE footnav::core footnav::sim)

@@ -31,7 +31,7 @@ std::vector<Emitted> run(const std::vector<ImuSample>& samples) {
   std::vector<Emitted> out;
   for (const ImuSample& s : samples) {
     const TrackerOutput o = tracker.push(s);
-    if (detector.update(s, o.pose.stance)) out.push_back({detector.stride(), s.t_s});
+    if (detector.update(s, o.pose)) out.push_back({detector.stride(), s.t_s});
   }
   return out;
 }
@@ -90,7 +90,7 @@ TEST(GaitEventDetector, StandingStillGivesNoStride) {
   s.accel_b = {0, 0, 9.81};
   for (int i = 0; i < 1000; ++i) {
     s.t_s = i * 0.01;
-    EXPECT_FALSE(d.update(s, true));
+    EXPECT_FALSE(d.update(s, Pose{}));
   }
   EXPECT_EQ(d.strides(), 0u);
 }
@@ -115,7 +115,7 @@ TEST(GaitEventDetector, ResetForgetsTheStrides) {
   ASSERT_TRUE(sim.ok());
   GaitEventDetector d;
   EskfTracker tracker;
-  for (const ImuSample& s : sim.simulation.samples) d.update(s, tracker.push(s).pose.stance);
+  for (const ImuSample& s : sim.simulation.samples) d.update(s, tracker.push(s).pose);
   EXPECT_GT(d.strides(), 0u);
   d.reset();
   EXPECT_EQ(d.strides(), 0u);

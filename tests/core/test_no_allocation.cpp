@@ -9,7 +9,7 @@
 
 #include "footnav/core/math/conventions.hpp"
 #include "footnav/core/eskf/eskf_tracker.hpp"
-#include "footnav/core/gait/gait_event_detector.hpp"
+#include "footnav/core/gait/gait_analyzer.hpp"
 #include "footnav/core/paper/paper_tracker.hpp"
 
 namespace {
@@ -63,8 +63,8 @@ TEST(NoAllocation, EskfTrackerPushAllocatesNothing) {
   EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
-TEST(NoAllocation, GaitEventDetectorUpdateAllocatesNothing) {
-  GaitEventDetector detector;
+TEST(NoAllocation, GaitAnalyzerUpdateAllocatesNothing) {
+  GaitAnalyzer analyzer;
   const long before = g_allocations.load();
   uint32_t strides = 0;
   double t = 0;
@@ -76,7 +76,11 @@ TEST(NoAllocation, GaitEventDetectorUpdateAllocatesNothing) {
     s.accel_b = {swing ? 8.0 * std::sin(i * 0.1) : 0.0, 0.0, kStandardGravity_mps2};
     s.gyro_b = {0.0, swing ? -4.0 * std::sin(phase) : 0.0, 0.0};
     if (i % 997 == 0) s.accel_b.x = NAN;
-    if (detector.update(s, !swing)) ++strides;
+    Pose pose;
+    pose.t_s = t;
+    pose.stance = !swing;
+    pose.p_w = {0.01 * i, 0, swing ? 0.05 : 0.0};
+    if (analyzer.update(s, pose)) ++strides;
   }
   EXPECT_GT(strides, 10u);
   EXPECT_EQ(g_allocations.load() - before, 0);

@@ -8,6 +8,11 @@ namespace {
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+int16_t clamped_mm(real m) {
+  const real mm = m * real(1000);
+  return mm >= real(32767) ? int16_t(32767) : mm <= real(-32767) ? int16_t(-32767) : int16_t(std::lround(mm));
+}
+
 }  // namespace
 
 void GaitEventDetector::reset() { *this = GaitEventDetector(settings_); }
@@ -16,11 +21,27 @@ const GaitEventDetector::Held& GaitEventDetector::held(uint32_t age) const {
   return ring_[(head_ + kCapacity - 1 - age) % kCapacity];
 }
 
-bool GaitEventDetector::update(const ImuSample& s, bool stance) {
+uint64_t GaitEventDetector::sample_of(const Held& h) const {
+  const uint64_t newest = next_sample_ - 1;
+  return newest - uint32_t(uint32_t(newest) - h.sample_low);
+}
+
+void GaitEventDetector::start_stance_at(const ImuSample& s, uint64_t index, const Pose& pose) {
+  quiet_rate_ = s.gyro_b.norm();
+  t_quiet_s_ = s.t_s;
+  quiet_sample_ = index;
+  up_b_ = s.accel_b.normalized();
+  p_quiet_w_ = pose.p_w;
+  heading_quiet_rad_ = pose.q_b_to_w.yaw();
+}
+
+bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
   const uint64_t index = next_sample_++;
   if (!std::isfinite(s.t_s) || !finite(s.accel_b) || !finite(s.gyro_b)) return false;
+  const bool stance = pose.stance;
+  const Vec3 d_w = pose.p_w - p_quiet_w_;
   Held& h = ring_[head_];
-  h = Held{s.t_s, index, s.accel_b.norm(), s.gyro_b};
+  h = Held{s.t_s, uint32_t(index), s.accel_b.norm(), s.gyro_b, clamped_mm(d_w.x), clamped_mm(d_w.y)};
   head_ = (head_ + 1) % kCapacity;
   if (count_ < kCapacity) ++count_;
 
@@ -29,12 +50,7 @@ bool GaitEventDetector::update(const ImuSample& s, bool stance) {
   switch (phase_) {
     case Phase::kStance:
       if (stance) {
-        if (!seen_stance_ || rate < quiet_rate_) {
-          quiet_rate_ = rate;
-          t_quiet_s_ = s.t_s;
-          quiet_sample_ = index;
-          up_b_ = s.accel_b.normalized();
-        }
+        if (!seen_stance_ || rate < quiet_rate_) start_stance_at(s, index, pose);
         seen_stance_ = true;
         break;
       }
@@ -45,9 +61,13 @@ bool GaitEventDetector::update(const ImuSample& s, bool stance) {
       pending_ = GaitStride{};
       pending_.t_ms_s = t_quiet_s_;
       pending_.ms_sample = quiet_sample_;
+      pending_.p_start_w = p_quiet_w_;
+      pending_.heading_start_rad = heading_quiet_rad_;
+      max_z_m_ = pose.p_w.z;
       [[fallthrough]];
     case Phase::kSwing:
       if (!stance) {
+        if (pose.p_w.z > max_z_m_) max_z_m_ = pose.p_w.z;
         const Vec3 g = s.gyro_b - up_b_ * s.gyro_b.dot(up_b_);  // the heading's turn left out
         swing_m_[0] += g.x * g.x;
         swing_m_[1] += g.x * g.y;
@@ -67,17 +87,18 @@ bool GaitEventDetector::update(const ImuSample& s, bool stance) {
         break;
       }
       if (s.t_s < t_stance_flag_s_ + double(settings_.ic_after_s)) break;
-      find_events();
+      find_events(pose);
       if (pending_.t_ic_s > pending_.t_tc_s) {
         pending_.index = ++strides_;
+        pending_.final_sample = index;
+        pending_.p_end_w = pose.p_w;
+        pending_.heading_end_rad = pose.q_b_to_w.yaw();
+        pending_.max_lift_m = max_z_m_ - pending_.p_start_w.z;
         stride_ = pending_;
         emitted = true;
       }
       phase_ = Phase::kStance;
-      quiet_rate_ = rate;
-      t_quiet_s_ = s.t_s;
-      quiet_sample_ = index;
-      up_b_ = s.accel_b.normalized();
+      start_stance_at(s, index, pose);
       break;
   }
   return emitted;
@@ -111,7 +132,7 @@ Vec3 GaitEventDetector::swing_axis(uint32_t oldest, uint32_t last) const {
   return -low >= high ? v : v * real(-1);
 }
 
-void GaitEventDetector::find_events() {
+void GaitEventDetector::find_events(const Pose& pose_now) {
   pending_.t_tc_s = t_swing_flag_s_;
   pending_.t_ic_s = t_stance_flag_s_;
   // Ages count back from the newest sample: the swing runs from `oldest` down to `last`.
@@ -119,6 +140,8 @@ void GaitEventDetector::find_events() {
   while (oldest + 1 < count_ && held(oldest + 1).t_s >= t_swing_flag_s_) ++oldest;
   uint32_t last = 0;
   while (last < oldest && held(last).t_s > t_stance_flag_s_) ++last;
+  pending_.tc_sample = sample_of(held(oldest));
+  pending_.ic_sample = sample_of(held(last));
   const Vec3 axis = swing_axis(oldest, last);
   if (axis.squared_norm() == 0) return;
   auto rate = [this, &axis](uint32_t age) { return held(age).gyro_b.dot(axis); };
@@ -133,8 +156,9 @@ void GaitEventDetector::find_events() {
   for (uint32_t age = push; age-- > peak + 1;)
     if (held(age).accel_norm > held(tc).accel_norm) tc = age;
   pending_.t_tc_s = held(tc).t_s;
-  pending_.tc_sample = held(tc).sample;
+  pending_.tc_sample = sample_of(held(tc));
   // Initial contact: the first downward crossing after the peak.
+  uint32_t ic = last;
   for (uint32_t age = peak; age-- > 0;) {
     const real r0 = rate(age + 1);
     const real r1 = rate(age);
@@ -143,10 +167,39 @@ void GaitEventDetector::find_events() {
       const Held& h = held(age);
       const double f = double(r0 / (r0 - r1));
       pending_.t_ic_s = before.t_s + f * (h.t_s - before.t_s);
-      pending_.ic_sample = h.sample;
-      return;
+      pending_.ic_sample = sample_of(h);
+      ic = age;
+      break;
     }
   }
+  measure_swing(oldest, last, axis, tc, ic, pose_now);
+}
+
+void GaitEventDetector::measure_swing(uint32_t oldest, uint32_t last, const Vec3& axis, uint32_t tc, uint32_t ic,
+                                      const Pose& pose_now) {
+  // Pitch: the sagittal rate integrated from the stillest held sample before the swing, the
+  // foot flat (the stance flag lags the heel's rise, so the rise is in the held stance part).
+  uint32_t flat = oldest;
+  for (uint32_t age = oldest + 1; age < count_; ++age)
+    if (held(age).gyro_b.squared_norm() < held(flat).gyro_b.squared_norm()) flat = age;
+  double angle = 0;
+  pending_.pitch_tc_rad = pending_.pitch_ic_rad = 0;
+  for (uint32_t age = flat; age-- > 0;) {
+    angle += double(held(age).gyro_b.dot(axis)) * (held(age).t_s - held(age + 1).t_s);
+    if (age == tc) pending_.pitch_tc_rad = real(angle);
+    if (age == ic) pending_.pitch_ic_rad = real(angle);
+  }
+  // Lateral excursion: the farthest held swing position from the line through both stances.
+  const Vec3 d_end = pose_now.p_w - pending_.p_start_w;
+  const real ex = d_end.x, ey = d_end.y;
+  const real len = std::sqrt(ex * ex + ey * ey);
+  real farthest = 0;
+  for (uint32_t age = oldest + 1; age-- > last;) {
+    const real x = real(held(age).dx_mm) / real(1000), y = real(held(age).dy_mm) / real(1000);
+    const real off = len > real(0.01) ? std::fabs(ex * y - ey * x) / len : std::sqrt(x * x + y * y);
+    if (off > farthest) farthest = off;
+  }
+  pending_.lateral_excursion_m = farthest;
 }
 
 }  // namespace footnav::core

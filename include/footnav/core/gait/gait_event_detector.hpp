@@ -25,6 +25,13 @@
 //   flat and still), the stride-start event of gaitmap's stride definition.
 // Every event is causal: a stride is final ic_after_s after the flag's stance, a few tenths of a
 // second after its initial contact. Without a crossing the flag's own stance time is used.
+//
+// With the events, what the stride's parameters (stride_parameters.hpp) are made of: the
+// tracker's poses at the mid-stance before and at the sample the stride became final (a stance
+// sample after it), the sensor's highest point and farthest sideways point over the swing, and
+// the foot's pitch at both contacts: the sagittal rate integrated from the stillest held
+// sample before the swing (the foot flat), so no mounting rotation is needed here either. The
+// poses must be final ones (the pipeline's; the paper chain's swing poses are provisional).
 #pragma once
 
 #include <cstdint>
@@ -47,20 +54,30 @@ struct GaitStride {
   uint64_t ms_sample = 0;
   uint64_t tc_sample = 0;
   uint64_t ic_sample = 0;   ///< the sample at or just after t_ic_s
+  uint64_t final_sample = 0;  ///< the sample at which the stride became final (in the stance after)
+  Vec3 p_start_w;           ///< m, the foot at mid-stance before the swing
+  Vec3 p_end_w;             ///< m, the foot at final_sample
+  real heading_start_rad = 0;  ///< rad, the tracker's yaw at mid-stance before
+  real heading_end_rad = 0;    ///< rad, the tracker's yaw at final_sample
+  real max_lift_m = 0;      ///< m, the sensor's highest point of the swing above p_start_w
+  real lateral_excursion_m = 0;  ///< m, the swing's farthest horizontal distance from the line p_start_w-p_end_w
+  real pitch_tc_rad = 0;    ///< rad, the foot's rotation from flat at terminal contact (heel up: negative)
+  real pitch_ic_rad = 0;    ///< rad, the same at initial contact (toe up: positive)
 };
 
 class GaitEventDetector {
  public:
   /// Samples held for the searches: 1.25 s at 204.8 Hz, a swing and the stance flag's delay
-  /// (about 10 kB with double time stamps). A longer swing is searched from its held part.
+  /// (8 kB: 32 B a sample). A longer swing is searched from its held part.
   static constexpr uint32_t kCapacity = 256;
 
   explicit GaitEventDetector(const GaitEventSettings& settings = {}) : settings_(settings) {}
 
   void reset();
-  /// Feeds one sample and the tracker's stance flag for it. Returns true when a stride became
-  /// final at this sample (then stride() holds it). Non-finite samples only advance the index.
-  bool update(const ImuSample& sample, bool stance);
+  /// Feeds one sample and the tracker's final pose for it (its stance flag, position and
+  /// attitude). Returns true when a stride became final at this sample (then stride() holds it).
+  /// Non-finite samples only advance the index.
+  bool update(const ImuSample& sample, const Pose& pose);
 
   const GaitStride& stride() const { return stride_; }
   uint32_t strides() const { return strides_; }
@@ -69,14 +86,20 @@ class GaitEventDetector {
  private:
   struct Held {
     double t_s = 0;
-    uint64_t sample = 0;
+    uint32_t sample_low = 0;  ///< the sample index's low 32 bits (sample_of() restores it)
     real accel_norm = 0;
     Vec3 gyro_b;
+    int16_t dx_mm = 0;        ///< horizontal position from the stride's start, clamped
+    int16_t dy_mm = 0;
   };
   enum class Phase : uint8_t { kStance, kSwing, kLanding };
 
   const Held& held(uint32_t age) const;  ///< age 0: the newest
-  void find_events();
+  uint64_t sample_of(const Held& h) const;
+  void find_events(const Pose& pose_now);
+  void measure_swing(uint32_t oldest, uint32_t last, const Vec3& axis, uint32_t tc, uint32_t ic,
+                     const Pose& pose_now);
+  void start_stance_at(const ImuSample& s, uint64_t index, const Pose& pose);
   Vec3 swing_axis(uint32_t oldest, uint32_t last) const;
 
   GaitEventSettings settings_;
@@ -92,6 +115,9 @@ class GaitEventDetector {
   double t_quiet_s_ = 0;
   uint64_t quiet_sample_ = 0;
   Vec3 up_b_{0, 0, 1};        ///< the vertical in the body frame at mid-stance
+  Vec3 p_quiet_w_;            ///< the pose at the quiet sample
+  real heading_quiet_rad_ = 0;
+  real max_z_m_ = 0;          ///< highest position of the swing so far
   real swing_m_[6] = {};      ///< sum of g g^T over the swing (xx, xy, xz, yy, yz, zz)
   GaitStride pending_;
   GaitStride stride_;
