@@ -3,6 +3,7 @@ add_executable(footnav
   cmd_bench.cpp
   cmd_calibrate_mag.cpp
   cmd_eval.cpp
+  cmd_gait.cpp
   cmd_reproduce.cpp
   cmd_report.cpp
   cmd_simulate.cpp

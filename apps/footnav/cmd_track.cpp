@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "footnav/io/trajectory_csv.hpp"
 #include "footnav/pipeline/settings_fields.hpp"
+#include "footnav/pipeline/step_stride_join.hpp"
 #include "footnav/pipeline/stream_track.hpp"
 #include "footnav/pipeline/track.hpp"
 #include "footnav/report/map_collector.hpp"
@@ -50,16 +51,25 @@ class OutputSink : public pipeline::TrackSink {
   std::optional<io::StepsCsvWriter> steps;
   pipeline::TrackResult* keep = nullptr;
   std::optional<report::MapCollector> map;
+  /// Each step's row waits for its stride's columns.
+  pipeline::StepStrideJoin join{[this](const core::StepEvent& s, const core::MeasuredStride* stride) {
+    if (steps) steps->add(s, stride);
+  }};
 
-  void pose(uint64_t, const core::Pose& p) override {
+  void pose(uint64_t index, const core::Pose& p) override {
     if (trajectory) trajectory->add(p);
     if (keep != nullptr) keep->poses.push_back(p);
     if (map) map->pose(p);
+    join.pose(index);
   }
   void step(const core::StepEvent& s) override {
-    if (steps) steps->add(s);
+    join.step(s);
     if (keep != nullptr) keep->steps.push_back(s);
     if (map) map->step(s);
+  }
+  void stride(const core::MeasuredStride& s) override {
+    join.stride(s);
+    if (keep != nullptr) keep->strides.push_back(s);
   }
 };
 
@@ -103,12 +113,13 @@ int run_track(const TrackArgs& a) {
     sink.trajectory.emplace(std::move(w.value()));
   }
   if (!a.steps_path.empty()) {
-    auto w = io::StepsCsvWriter::open(a.steps_path);
+    auto w = io::StepsCsvWriter::open(a.steps_path, /*with_strides=*/true);
     if (!w) {
       print_error(w.error().to_string());
       return 1;
     }
     sink.steps.emplace(std::move(w.value()));
+    options.gait = true;
   }
   if (maps) sink.map.emplace();
   pipeline::StreamTracker tracker(options, &sink);
@@ -125,6 +136,7 @@ int run_track(const TrackArgs& a) {
     return 1;
   }
   tracker.finish();
+  sink.join.finish();
   const pipeline::Summary& summary_figures = tracker.summary();
   const uint64_t smoother_bytes = tracker.smoother_bytes();
   nlohmann::json summary = summary_json(summary_figures, &rec.value().stats);

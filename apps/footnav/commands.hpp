@@ -15,5 +15,6 @@ void add_reproduce(CLI::App& app, int* status);
 void add_report(CLI::App& app, int* status);
 void add_bench(CLI::App& app, int* status);
 void add_stream(CLI::App& app, int* status);
+void add_gait(CLI::App& app, int* status);
 
 }  // namespace footnav::app

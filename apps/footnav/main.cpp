@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   footnav::app::add_report(app, &status);
   footnav::app::add_bench(app, &status);
   footnav::app::add_stream(app, &status);
+  footnav::app::add_gait(app, &status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

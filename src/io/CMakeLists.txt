@@ -18,6 +18,7 @@ add_library(footnav_io STATIC
   read_recording.cpp
   table_reader.cpp
   text_scan.cpp
+  strides_csv.cpp
   trajectory_csv.cpp
   truth_csv.cpp
   utc_time.cpp

@@ -1,6 +1,7 @@
 #include "footnav/io/trajectory_csv.hpp"
 
 #include "footnav/io/atomic_file.hpp"
+#include "footnav/io/strides_csv.hpp"
 #include "named_table.hpp"
 
 namespace footnav::io {
@@ -53,14 +54,16 @@ Result<std::vector<core::Pose>> read_trajectory_csv(const std::string& path) {
   return poses;
 }
 
-Result<StepsCsvWriter> StepsCsvWriter::open(const std::string& path) {
+Result<StepsCsvWriter> StepsCsvWriter::open(const std::string& path, bool with_strides) {
   auto opened = AtomicFileWriter::open(path);
   if (!opened) return opened.error();
-  opened.value().write("index,t_start_s,t_end_s,dx_m,dy_m,dz_m,x_end_m,y_end_m,z_end_m,height_class,heading_rad\n");
-  return StepsCsvWriter(std::move(opened.value()));
+  opened.value().write("index,t_start_s,t_end_s,dx_m,dy_m,dz_m,x_end_m,y_end_m,z_end_m,height_class,heading_rad");
+  if (with_strides) opened.value().write("," + stride_csv_header());
+  opened.value().put('\n');
+  return StepsCsvWriter(std::move(opened.value()), with_strides);
 }
 
-void StepsCsvWriter::add(const core::StepEvent& s) {
+void StepsCsvWriter::add(const core::StepEvent& s, const core::MeasuredStride* stride) {
   w_.write_uint(s.index);
   w_.put(',');
   w_.write_fixed(s.t_start_s, 9);
@@ -76,6 +79,7 @@ void StepsCsvWriter::add(const core::StepEvent& s) {
   w_.write_int(s.height_class);
   w_.put(',');
   w_.write_fixed(s.heading_rad, 6);
+  if (with_strides_) write_stride_fields(w_, stride);
   w_.put('\n');
 }
 

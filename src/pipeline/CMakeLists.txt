@@ -3,7 +3,9 @@ add_library(footnav_pipeline
   methods.cpp
   rts_smoother.cpp
   settings_fields.cpp
+  step_stride_join.cpp
   stream_track.cpp
+  gait_summary.cpp
   summary_json.cpp
   track.cpp
 )

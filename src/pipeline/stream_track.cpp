@@ -93,9 +93,18 @@ struct StreamTracker::Impl {
   std::vector<int64_t> record_of;        ///< per pose: its smoother record, or -1
   std::vector<core::StepEvent> smooth_steps;
 
+  // Gait analysis runs on the final poses: each sample waits for its pose.
+  std::unique_ptr<core::GaitAnalyzer> gait;
+  std::deque<core::ImuSample> waiting;
+
   void emit_pose(uint64_t index, const core::Pose& p) {
     summary.pose(p);
     sink->pose(index, p);
+    if (gait && !waiting.empty()) {
+      const core::ImuSample s = waiting.front();
+      waiting.pop_front();
+      if (gait->update(s, p)) sink->stride(gait->stride());
+    }
   }
   void emit_step(const core::StepEvent& s) {
     summary.step(s);
@@ -180,6 +189,7 @@ StreamTracker::StreamTracker(const TrackOptions& options, TrackSink* sink) : imp
   }
   m.tracker = method->make(options);
   m.smooth = method->offline || (options.smooth && m.tracker->filter() != nullptr);
+  if (options.gait) m.gait = std::make_unique<core::GaitAnalyzer>(options.gait_settings);
 }
 
 StreamTracker::~StreamTracker() = default;
@@ -190,6 +200,7 @@ void StreamTracker::push(const core::ImuSample& sample) {
   Impl& m = *impl_;
   if (m.finished || !m.tracker) return;
   const uint64_t index = m.pushed++;
+  if (m.gait) m.waiting.push_back(sample);
   const core::TrackerOutput out = m.tracker->push(sample);
   if (m.options.record_diagnostics) m.diagnostics(sample, index);
   m.take(out);
@@ -221,7 +232,7 @@ uint64_t StreamTracker::smoother_bytes() const {
   const Impl& m = *impl_;
   if (!m.smooth) return 0;
   return m.smoother.bytes() + m.smooth_poses.capacity() * sizeof(core::Pose) +
-         m.record_of.capacity() * sizeof(int64_t);
+         m.record_of.capacity() * sizeof(int64_t) + m.waiting.size() * sizeof(core::ImuSample);
 }
 
 }  // namespace footnav::pipeline

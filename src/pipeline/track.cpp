@@ -17,6 +17,7 @@ class CollectSink : public TrackSink {
   }
   void pose(uint64_t, const core::Pose& p) override { result_->poses.push_back(p); }
   void step(const core::StepEvent& s) override { result_->steps.push_back(s); }
+  void stride(const core::MeasuredStride& s) override { result_->strides.push_back(s); }
   void diagnostics(uint64_t, const SampleDiagnostics& d) override { result_->diagnostics.push_back(d); }
 
  private:

@@ -24,17 +24,14 @@ GaitStride stride_at(double t_tc_s, double t_ic_s, Vec3 p_start_w, Vec3 p_end_w)
   return s;
 }
 
-struct Analysed {
-  GaitStride stride;
-  StrideParameters parameters;
-};
+using Analysed = MeasuredStride;
 
 std::vector<Analysed> analyse(const std::vector<ImuSample>& samples) {
   EskfTracker tracker;
   GaitAnalyzer gait;
   std::vector<Analysed> out;
   for (const ImuSample& s : samples)
-    if (gait.update(s, tracker.push(s).pose)) out.push_back({gait.stride(), gait.parameters()});
+    if (gait.update(s, tracker.push(s).pose)) out.push_back(gait.stride());
   return out;
 }
 

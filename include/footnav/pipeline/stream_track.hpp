@@ -30,6 +30,9 @@ class TrackSink {
   virtual void pose(uint64_t index, const core::Pose& pose) = 0;
   /// A finished step, final (p_start_w, p_end_w corrected), in order.
   virtual void step(const core::StepEvent& step) = 0;
+  /// A final stride's events and parameters, in order, when TrackOptions::gait: each comes
+  /// after the pose it became final at.
+  virtual void stride(const core::MeasuredStride& /*stride*/) {}
   /// What the tracker saw at sample `index`, when TrackOptions::record_diagnostics (paper
   /// methods). Called at push(), before that sample's pose.
   virtual void diagnostics(uint64_t /*index*/, const SampleDiagnostics& /*d*/) {}

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "footnav/core/eskf/eskf_tracker.hpp"
+#include "footnav/core/gait/gait_analyzer.hpp"
 #include "footnav/core/sensors/mag_calibration.hpp"
 #include "footnav/core/paper/paper_tracker.hpp"
 #include "footnav/core/tracker/sample.hpp"
@@ -27,6 +28,8 @@ struct TrackOptions {
   std::optional<core::MagCalibration> mag_calibration;  ///< Eq. (1, 2) offsets and scales
   bool use_magnetometer = true;            ///< false: heading from the gyro alone
   bool record_diagnostics = false;         ///< fill TrackResult::diagnostics (plots, reports)
+  bool gait = false;                       ///< analyse every stride (core::GaitAnalyzer) on the final poses
+  core::GaitSettings gait_settings;
   /// Called now and then with (samples done, samples in all), e.g. for a progress bar.
   std::function<void(uint64_t, uint64_t)> progress;
 };
@@ -71,6 +74,7 @@ struct Summary {
 struct TrackResult {
   std::vector<core::Pose> poses;       ///< one per input sample, final
   std::vector<core::StepEvent> steps;  ///< one per detected step
+  std::vector<core::MeasuredStride> strides;  ///< one per final stride, when TrackOptions::gait
   Summary summary;
   std::string error;                   ///< empty on success (e.g. an unknown method otherwise)
   std::vector<SampleDiagnostics> diagnostics;  ///< one per sample when record_diagnostics

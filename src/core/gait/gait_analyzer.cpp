@@ -7,7 +7,8 @@ bool GaitAnalyzer::update(const ImuSample& sample, const Pose& pose) {
   const GaitStride& s = detector_.stride();
   const bool same_bout = has_previous_ && s.t_tc_s - previous_.t_ic_s <= double(settings_.bout_pause_s);
   if (!same_bout) ++bout_;
-  parameters_ = stride_parameters(s, same_bout ? &previous_ : nullptr, bout_);
+  stride_.events = s;
+  stride_.parameters = stride_parameters(s, same_bout ? &previous_ : nullptr, bout_);
   previous_ = s;
   has_previous_ = true;
   return true;

@@ -10,6 +10,12 @@
 
 namespace footnav::core {
 
+/// A final stride: its events and what they measure.
+struct MeasuredStride {
+  GaitStride events;
+  StrideParameters parameters;
+};
+
 struct GaitSettings {
   GaitEventSettings events;
   real bout_pause_s = real(2.0);  ///< s, a longer stance between strides starts a new bout
@@ -23,8 +29,7 @@ class GaitAnalyzer {
   /// One sample and the tracker's final pose for it; true when a stride became final here.
   bool update(const ImuSample& sample, const Pose& pose);
 
-  const GaitStride& stride() const { return detector_.stride(); }
-  const StrideParameters& parameters() const { return parameters_; }
+  const MeasuredStride& stride() const { return stride_; }
   uint32_t strides() const { return detector_.strides(); }
   uint32_t bouts() const { return bout_; }
   const GaitSettings& settings() const { return settings_; }
@@ -35,7 +40,7 @@ class GaitAnalyzer {
   GaitStride previous_;
   bool has_previous_ = false;
   uint32_t bout_ = 0;
-  StrideParameters parameters_;
+  MeasuredStride stride_;
 };
 
 }  // namespace footnav::core

@@ -39,6 +39,10 @@
 #include "footnav/core/math/vec3.hpp"
 #include "footnav/core/tracker/sample.hpp"
 
+#ifndef FOOTNAV_GAIT_HELD_SAMPLES
+#define FOOTNAV_GAIT_HELD_SAMPLES 1024
+#endif
+
 namespace footnav::core {
 
 struct GaitEventSettings {
@@ -67,9 +71,11 @@ struct GaitStride {
 
 class GaitEventDetector {
  public:
-  /// Samples held for the searches: 1.25 s at 204.8 Hz, a swing and the stance flag's delay
-  /// (8 kB: 32 B a sample). A longer swing is searched from its held part.
-  static constexpr uint32_t kCapacity = 256;
+  /// Samples held for the searches, 32 B each: the swing, the stance flag's delay and the heel's
+  /// rise before it, some 1.2 s of walking. The host holds 1024 (2.5 s at 400 Hz); the device
+  /// build 256 (8 kB, 1.25 s at 204.8 Hz), set by FOOTNAV_GAIT_HELD_SAMPLES. A longer swing is
+  /// searched from its held part: its terminal contact comes late, its pitch from mid-swing.
+  static constexpr uint32_t kCapacity = FOOTNAV_GAIT_HELD_SAMPLES;
 
   explicit GaitEventDetector(const GaitEventSettings& settings = {}) : settings_(settings) {}
 

@@ -47,4 +47,32 @@ struct StrideParameters {
 /// `previous`: the stride before in the same bout, or nullptr for the first of a bout.
 StrideParameters stride_parameters(const GaitStride& stride, const GaitStride* previous, uint32_t bout);
 
+/// Calls visit(name, value) for a stride's events and parameters, in order: the one list that
+/// every output (CSV, JSON, Python, report) writes them from. SI units, the unit in the name.
+template <class Visit>
+void visit_stride(const GaitStride& s, const StrideParameters& p, Visit&& visit) {
+  visit("stride", double(s.index));
+  visit("bout", double(p.bout));
+  visit("t_ms_s", s.t_ms_s);
+  visit("t_tc_s", s.t_tc_s);
+  visit("t_ic_s", s.t_ic_s);
+  visit("ms_sample", double(s.ms_sample));
+  visit("tc_sample", double(s.tc_sample));
+  visit("ic_sample", double(s.ic_sample));
+  visit("stride_time_s", double(p.stride_time_s));
+  visit("stance_time_s", double(p.stance_time_s));
+  visit("swing_time_s", double(p.swing_time_s));
+  visit("stance_share", double(p.stance_share));
+  visit("swing_share", double(p.swing_share));
+  visit("cadence_steps_per_min", double(p.cadence_steps_per_min));
+  visit("stride_length_m", double(p.stride_length_m));
+  visit("gait_speed_mps", double(p.gait_speed_mps));
+  visit("height_change_m", double(p.height_change_m));
+  visit("max_lift_m", double(p.max_lift_m));
+  visit("lateral_excursion_m", double(p.lateral_excursion_m));
+  visit("turning_angle_rad", double(p.turning_angle_rad));
+  visit("pitch_ic_rad", double(p.pitch_ic_rad));
+  visit("pitch_tc_rad", double(p.pitch_tc_rad));
+}
+
 }  // namespace footnav::core
