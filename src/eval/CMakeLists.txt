@@ -11,6 +11,7 @@ add_library(footnav_eval
   run_manifest.cpp
   sim_truth.cpp
   stance.cpp
+  stride_length.cpp
   trajectory.cpp
   truth_files.cpp
 )
