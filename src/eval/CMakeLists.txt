@@ -12,6 +12,7 @@ add_library(footnav_eval
   sim_truth.cpp
   stance.cpp
   stride_length.cpp
+  stride_length_metrics.cpp
   trajectory.cpp
   truth_files.cpp
 )
