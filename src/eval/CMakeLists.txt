@@ -13,6 +13,7 @@ add_library(footnav_eval
   stance.cpp
   stride_length.cpp
   stride_length_metrics.cpp
+  stride_length_truth.cpp
   trajectory.cpp
   truth_files.cpp
 )

@@ -1,6 +1,7 @@
 # tests of footnav::eval
 footnav_add_test(eval_metrics_test metrics_test.cpp alignment_test.cpp stance_test.cpp
-  sim_truth_test.cpp gait_event_metrics_test.cpp stride_length_metrics_test.cpp)
+  sim_truth_test.cpp gait_event_metrics_test.cpp stride_length_metrics_test.cpp
+  stride_length_truth_test.cpp)
 target_link_libraries(eval_metrics_test PRIVATE footnav::eval)
 
 footnav_add_test(eval_files_test manifest_test.cpp truth_files_test.cpp evaluate_test.cpp
