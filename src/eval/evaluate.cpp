@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <limits>
 
+#include "footnav/eval/gait_event_truth.hpp"
 #include "footnav/eval/stance.hpp"
+#include "footnav/eval/stride_length_metrics.hpp"
+#include "footnav/eval/stride_length_truth.hpp"
 #include "footnav/eval/trajectory.hpp"
 #include "footnav/eval/truth_files.hpp"
 
@@ -27,11 +30,32 @@ void shift_times_to_zero(Trajectory* t) {
   for (double& t_s : t->t_s) t_s -= t0;
 }
 
+/// The true strides of a captured foot, `foot` on the poses' clock: between the annotated
+/// initial contacts where the recording has gaitmap's stride events (the heel marker at each
+/// contact), else between the mid-stances found in the capture itself.
+Result<std::vector<StrideLength>> true_strides_of_mocap(const RecordingEntry& recording,
+                                                        const std::vector<core::Pose>& poses,
+                                                        const Trajectory& foot) {
+  using R = Result<std::vector<StrideLength>>;
+  if (recording.gait_events.source != "gaitmap-stride-events-csv") return R::success(strides_between_stances(foot));
+  Result<GaitEventTimes> events = read_gait_event_truth(
+      recording.gait_events, median_period_s(poses, [](const core::Pose& p) { return p.t_s; }));
+  if (!events) return R::failure(events.error);
+  return R::success(strides_between_contacts(foot, consecutive_initial_contacts(events.value)));
+}
+
 }  // namespace
 
 Result<MetricList> evaluate_truths(const RecordingEntry& recording,
                                    const std::vector<core::Pose>& poses,
                                    const std::vector<core::StepEvent>& steps) {
+  return evaluate_truths(recording, poses, steps, stride_lengths(steps));
+}
+
+Result<MetricList> evaluate_truths(const RecordingEntry& recording,
+                                   const std::vector<core::Pose>& poses,
+                                   const std::vector<core::StepEvent>& steps,
+                                   const std::vector<StrideLength>& strides) {
   using R = Result<MetricList>;
   const std::vector<core::Vec3> stances = stance_positions(poses, steps);
   MetricList out;
@@ -56,6 +80,13 @@ Result<MetricList> evaluate_truths(const RecordingEntry& recording,
       for (const core::StepEvent& s : steps)
         stance_t.push_back(s.p_end_sample < poses.size() ? poses[s.p_end_sample].t_s - t0_s : kNan);
       append(&out, {{"stride_length_ratio", stride_length_ratio(stances, interpolate_at(ref.value, stance_t))}});
+      // The capture on the poses' clock, where the strides' times are.
+      Trajectory foot = ref.value;
+      for (double& t_s : foot.t_s) t_s += t0_s;
+      Result<std::vector<StrideLength>> true_strides = true_strides_of_mocap(recording, poses, foot);
+      if (!true_strides) return R::failure(true_strides.error);
+      append(&out, to_metric_list(stride_length_metrics(
+                       strides, true_strides.value, match_strides_by_overlap(strides, true_strides.value))));
       if (truth.source == "pyshoe-mat") {
         Result<double> best = read_pyshoe_best_tuned_armse(recording.path);
         if (!best) return R::failure(best.error);
@@ -68,6 +99,12 @@ Result<MetricList> evaluate_truths(const RecordingEntry& recording,
       Result<Footprints> gcp = read_footprints_mat(truth.path);
       if (!gcp) return R::failure(gcp.error);
       append(&out, to_metric_list(footprint_metrics(stances, gcp.value)));
+      // Footprints have no times: stride k of the walk is the k-th detected stride, as stance k
+      // is footprint k in footprint_metrics.
+      const FootprintStrides true_strides = footprint_strides(gcp.value);
+      append(&out, to_metric_list(stride_length_metrics(
+                       strides, true_strides.strides,
+                       match_strides_by_number(strides.size(), true_strides.numbers, gcp.value.strides_true))));
     } else if (truth.kind == "strides") {
       append(&out, to_metric_list(StrideMetrics{uint32_t(steps.size()), truth.count}));
     } else if (truth.kind == "height_direction") {

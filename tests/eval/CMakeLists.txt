@@ -13,6 +13,10 @@ target_link_libraries(eval_files_test PRIVATE footnav::eval nlohmann_json::nlohm
 footnav_add_test(eval_gait_events_test gait_event_truth_test.cpp)
 target_link_libraries(eval_gait_events_test PRIVATE footnav::eval)
 
+# Stride lengths on a real recording of each truth family (skips without FOOTNAV_DATA).
+footnav_add_test(eval_stride_length_data_test stride_length_data_test.cpp)
+target_link_libraries(eval_stride_length_data_test PRIVATE footnav::eval)
+
 # The real manifest end to end (skips without FOOTNAV_DATA).
 footnav_add_test(eval_manifest_run_test manifest_run_test.cpp)
 target_link_libraries(eval_manifest_run_test PRIVATE footnav::eval)

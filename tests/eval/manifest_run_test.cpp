@@ -26,6 +26,10 @@ TEST(ManifestRun, EveryRealRecordingRuns) {
       // footprint_rmse_m is defined only when the stride count matches; stride_length_ratio also
       // needs a true stride over 0.2 m (none in a crawl).
       if ((name == "footprint_rmse_m" || name == "stride_length_ratio") && std::isnan(v)) continue;
+      // The stride-length errors need a matched stride: footprints need footprints of
+      // consecutive strides (not only corners) and the exact stride count.
+      const bool stride_length = name == "stride_length_mae_m" || name == "stride_length_mae_pct";
+      if (stride_length && std::isnan(v) && *find_metric(rec.metrics, "stride_length_matched") == 0) continue;
       // The gait event timings need a matched event, precision an estimated one in scope.
       const bool gait = name.rfind("gait_events_", 0) == 0 || name.find("_timing_") != std::string::npos ||
                         name == "stride_time_mae_s";

@@ -8,6 +8,7 @@
 #include "footnav/eval/manifest.hpp"
 #include "footnav/eval/metrics.hpp"
 #include "footnav/eval/result.hpp"
+#include "footnav/eval/stride_length.hpp"
 
 namespace footnav::eval {
 
@@ -16,8 +17,16 @@ namespace footnav::eval {
 /// are read here; a truth that cannot be read is an error naming the file. Time axes of mocap
 /// truths and of the poses are both taken relative to their own first sample: the captures
 /// start with the recordings.
+/// The detected stride lengths are the steps' (stride_lengths(steps)).
 Result<MetricList> evaluate_truths(const RecordingEntry& recording,
                                    const std::vector<core::Pose>& poses,
                                    const std::vector<core::StepEvent>& steps);
+
+/// The same with the stride lengths of another detector, on the poses' clock: the stride_length_*
+/// metrics compare `strides` with the truth's strides (mocap, footprints); the others use `steps`.
+Result<MetricList> evaluate_truths(const RecordingEntry& recording,
+                                   const std::vector<core::Pose>& poses,
+                                   const std::vector<core::StepEvent>& steps,
+                                   const std::vector<StrideLength>& strides);
 
 }  // namespace footnav::eval
