@@ -11,6 +11,9 @@ add_library(footnav_eval
   run_manifest.cpp
   sim_truth.cpp
   stance.cpp
+  stride_length.cpp
+  stride_length_metrics.cpp
+  stride_length_truth.cpp
   trajectory.cpp
   truth_files.cpp
 )

@@ -1,6 +1,7 @@
 # tests of footnav::eval
 footnav_add_test(eval_metrics_test metrics_test.cpp alignment_test.cpp stance_test.cpp
-  sim_truth_test.cpp gait_event_metrics_test.cpp)
+  sim_truth_test.cpp gait_event_metrics_test.cpp stride_length_metrics_test.cpp
+  stride_length_truth_test.cpp)
 target_link_libraries(eval_metrics_test PRIVATE footnav::eval)
 
 footnav_add_test(eval_files_test manifest_test.cpp truth_files_test.cpp evaluate_test.cpp
@@ -11,6 +12,10 @@ target_link_libraries(eval_files_test PRIVATE footnav::eval nlohmann_json::nlohm
 # FOOTNAV_DATA).
 footnav_add_test(eval_gait_events_test gait_event_truth_test.cpp)
 target_link_libraries(eval_gait_events_test PRIVATE footnav::eval)
+
+# Stride lengths on a real recording of each truth family (skips without FOOTNAV_DATA).
+footnav_add_test(eval_stride_length_data_test stride_length_data_test.cpp)
+target_link_libraries(eval_stride_length_data_test PRIVATE footnav::eval)
 
 # The real manifest end to end (skips without FOOTNAV_DATA).
 footnav_add_test(eval_manifest_run_test manifest_run_test.cpp)
