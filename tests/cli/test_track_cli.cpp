@@ -87,7 +87,7 @@ TEST(TrackCli, HelpListsTheSubcommands) {
   const fs::path d = scratch_dir("help");
   const auto r = run_footnav("--help", d);
   EXPECT_EQ(r.status, 0);
-  for (const char* c : {"simulate", "track", "calibrate-mag", "eval", "reproduce"})
+  for (const char* c : {"simulate", "track", "gait", "calibrate-mag", "eval", "reproduce"})
     EXPECT_NE(r.output.find(c), std::string::npos) << c;
 }
 
@@ -124,7 +124,7 @@ TEST(TrackCli, EverySubcommandOffersTheRegisteredMethodsWithOneDefault) {
     names.push_back(line.substr(0, tab));
   }
   ASSERT_GE(names.size(), 4u);
-  for (const char* sub : {"track", "eval", "report", "bench"}) {
+  for (const char* sub : {"track", "gait", "eval", "report", "bench"}) {
     const auto help = run_footnav(std::string(sub) + " --help", d);
     const auto [offered, def] = method_option(help.output);
     EXPECT_EQ(offered, names) << sub;

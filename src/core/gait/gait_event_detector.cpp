@@ -177,11 +177,10 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
 
 void GaitEventDetector::measure_swing(uint32_t oldest, uint32_t last, const Vec3& axis, uint32_t tc, uint32_t ic,
                                       const Pose& pose_now) {
-  // Pitch: the sagittal rate integrated from the stillest held sample before the swing, the
-  // foot flat (the stance flag lags the heel's rise, so the rise is in the held stance part).
+  // Pitch: the sagittal rate integrated from mid-stance, the foot flat (the stance flag lags
+  // the heel's rise, so the rise is integrated too); from the oldest held sample if it is older.
   uint32_t flat = oldest;
-  for (uint32_t age = oldest + 1; age < count_; ++age)
-    if (held(age).gyro_b.squared_norm() < held(flat).gyro_b.squared_norm()) flat = age;
+  while (flat + 1 < count_ && held(flat + 1).t_s >= pending_.t_ms_s) ++flat;
   double angle = 0;
   pending_.pitch_tc_rad = pending_.pitch_ic_rad = 0;
   for (uint32_t age = flat; age-- > 0;) {

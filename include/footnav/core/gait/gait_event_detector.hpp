@@ -29,8 +29,8 @@
 // With the events, what the stride's parameters (stride_parameters.hpp) are made of: the
 // tracker's poses at the mid-stance before and at the sample the stride became final (a stance
 // sample after it), the sensor's highest point and farthest sideways point over the swing, and
-// the foot's pitch at both contacts: the sagittal rate integrated from the stillest held
-// sample before the swing (the foot flat), so no mounting rotation is needed here either. The
+// the foot's pitch at both contacts: the sagittal rate integrated from the mid-stance (the
+// foot flat), so no mounting rotation is needed here either. The
 // poses must be final ones (the pipeline's; the paper chain's swing poses are provisional).
 #pragma once
 
