@@ -34,8 +34,8 @@ void EskfTracker::reset() {
   diag_ = EskfTrackerDiagnostics{};
   diag_.mag_calibrated = settings_.has_mag_calibration || !settings_.mag_calibrate_from_walk;
   walk_cal_ = LevelledMagCalibration{};
-  stance_h_lev_ = reference_h_lev_ = Vec3{};
-  stance_h_lev_n_ = reference_h_lev_n_ = 0;
+  reference_h_lev_ = Vec3{};
+  reference_h_lev_n_ = 0;
   faults_ = TrackerFaults{};
   gate_.reset();
   init_accel_sum_ = init_gyro_sum_ = Vec3{};
@@ -150,18 +150,16 @@ void EskfTracker::mag_sample(const ImuSample& s, real dt_s, bool quiet_stance) {
   const real cy = r.m[0][0] / n, sy = r.m[1][0] / n;
   const Vec3 h_lev{cy * m_w.x + sy * m_w.y, -sy * m_w.x + cy * m_w.y, m_w.z};
   if (settings_.mag_calibrate_from_walk) walk_mag_.add(h_lev, cy, sy);
-  stance_h_lev_ += h_lev;
-  ++stance_h_lev_n_;
   if (!diag_.mag_calibrated) return;
   const Vec3 c = settings_.mag_calibrate_from_walk ? walk_cal_.apply(h_lev) : h_lev;
   mag_aid_.add(Vec3{cy * c.x - sy * c.y, sy * c.x + cy * c.y, c.z}, dt_s);
 }
 
 void EskfTracker::mag_stance_end(double t_s) {
-  const Vec3 stance_h_lev = stance_h_lev_n_ > 0 ? stance_h_lev_ / real(stance_h_lev_n_) : Vec3{};
-  const bool stance_has_field = stance_h_lev_n_ > 0;
-  stance_h_lev_ = Vec3{};
-  stance_h_lev_n_ = 0;
+  // The stance's mean levelled reading, as the walk's calibration has it (only its level part
+  // is used: the reference heading). Read before end_stance() starts the next stance.
+  const Vec3 stance_h_lev = walk_mag_.stance_mean();
+  const bool stance_has_field = walk_mag_.stance_readings() > 0;
   if (!settings_.has_mag_calibration && settings_.mag_calibrate_from_walk) {
     const WalkMagSolution& sol = walk_mag_.end_stance();
     diag_.walk_mag = sol.quality;

@@ -35,7 +35,7 @@ void WalkMagCalibrator::add(const Vec3& h_lev, real cos_yaw, real sin_yaw) {
 
 const WalkMagSolution& WalkMagCalibrator::end_stance() {
   const uint32_t m = stance_n_;
-  const Vec3 mean{sum_x_ / real(m), sum_y_ / real(m), 0};
+  const Vec3 mean = stance_mean();
   const real yaw = std::atan2(sum_sin_, sum_cos_);
   sum_x_ = sum_y_ = sum_cos_ = sum_sin_ = 0;
   stance_n_ = 0;

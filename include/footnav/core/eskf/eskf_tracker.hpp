@@ -111,9 +111,7 @@ class EskfTracker {
   DominantDirections dominant_;
   WalkMagCalibrator walk_mag_;
   LevelledMagCalibration walk_cal_;  ///< the walk's, in use once diag_.mag_calibrated
-  Vec3 stance_h_lev_;                ///< this stance's levelled readings, summed
-  uint32_t stance_h_lev_n_ = 0;
-  Vec3 reference_h_lev_;             ///< the reference stances' mean levelled readings, summed
+  Vec3 reference_h_lev_;             ///< the reference stances' mean levelled readings (walk_mag_'s stance means), summed
   uint32_t reference_h_lev_n_ = 0;
   EskfTrackerDiagnostics diag_;
   TrackerFaults faults_;

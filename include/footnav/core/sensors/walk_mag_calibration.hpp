@@ -72,6 +72,12 @@ class WalkMagCalibrator {
   /// again (a 5 x 5 system). Returns the solution.
   const WalkMagSolution& end_stance();
   const WalkMagSolution& solution() const { return solution_; }
+  /// This stance's readings so far: those add() took, until end_stance().
+  uint32_t stance_readings() const { return stance_n_; }
+  /// Their mean level part (x, y; z = 0), the row end_stance() fits; zero before the first.
+  Vec3 stance_mean() const {
+    return stance_n_ > 0 ? Vec3{sum_x_ / real(stance_n_), sum_y_ / real(stance_n_), 0} : Vec3{};
+  }
 
  private:
   WalkMagSolution solve() const;
