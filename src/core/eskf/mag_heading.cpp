@@ -9,9 +9,6 @@ namespace footnav::core {
 
 namespace {
 
-/// Below the horizontal, rad: north of the equator the field points down (negative z in ENU).
-real dip_of(const Vec3& f) { return std::atan2(-f.z, std::sqrt(f.x * f.x + f.y * f.y)); }
-
 real spread(real sum, real sum_sq, uint32_t n) {
   const real mean = sum / real(n);
   const real var = sum_sq / real(n) - mean * mean;
@@ -29,7 +26,8 @@ void MagHeadingAid::reset() {
 
 void MagHeadingAid::begin_stance() {
   sum_w_ = Vec3{};
-  sum_strength_ = sum_strength_sq_ = sum_dip_ = sum_dip_sq_ = stance_s_ = 0;
+  sum_strength_ = sum_strength_sq_ = stance_s_ = 0;
+  sum_dip_cos_ = sum_dip_sin_ = 0;
   n_ = 0;
 }
 
@@ -37,12 +35,13 @@ void MagHeadingAid::add(const Vec3& field_w, real dt_s) {
   if (!field_w.is_finite()) return;
   const real strength = std::sqrt(field_w.squared_norm());
   if (!(strength > 0)) return;
-  const real dip = dip_of(field_w);
   sum_w_ += field_w;
   sum_strength_ += strength;
   sum_strength_sq_ += strength * strength;
-  sum_dip_ += dip;
-  sum_dip_sq_ += dip * dip;
+  // The dip, below the horizontal (north of the equator the field points down: negative z in
+  // ENU), as its cos and sin; the angle itself once per stance (end_stance).
+  sum_dip_cos_ += std::sqrt(field_w.x * field_w.x + field_w.y * field_w.y) / strength;
+  sum_dip_sin_ += -field_w.z / strength;
   stance_s_ += dt_s;
   ++n_;
 }
@@ -56,11 +55,14 @@ MagHeadingMeasurement MagHeadingAid::end_stance() {
   MagHeadingMeasurement out;
   if (n_ < 2 || stance_s_ < st.min_stance_s) return out;
   const real strength = sum_strength_ / real(n_);
-  const real dip = sum_dip_ / real(n_);
+  // The dips' mean direction and their spread from its mean resultant length R (<= 1).
+  const real dip = std::atan2(sum_dip_sin_, sum_dip_cos_);
+  const real r = std::sqrt(sum_dip_sin_ * sum_dip_sin_ + sum_dip_cos_ * sum_dip_cos_) / real(n_);
+  const real dip_spread = r < 1 ? std::sqrt(-2 * std::log(r)) : 0;
   out.field_w = sum_w_ / real(n_);
   out.heading_rad = std::atan2(out.field_w.y, out.field_w.x);
   if (spread(sum_strength_, sum_strength_sq_, n_) > st.max_strength_spread * strength ||
-      spread(sum_dip_, sum_dip_sq_, n_) > st.max_dip_spread_rad) {
+      dip_spread > st.max_dip_spread_rad) {
     out.verdict = MagStance::kUnsteady;
     ++diag_.unsteady;
     return out;

@@ -6,7 +6,10 @@
 // rolls, and they differ from the building's. So each stance is judged whole (Afzal, Renaudin
 // & Lachapelle 2011, the quasi-static field):
 //   - steady: the strength and the dip of the world-frame field vary less than a bound over
-//     the stance's quiet samples;
+//     the stance's quiet samples (the dip as a direction in the vertical plane: its mean is
+//     atan2 of the summed sin and cos, its SD sqrt(-2 ln R), R their mean resultant length;
+//     the arithmetic mean and SD of the dips to third and fourth order in the spread, with one
+//     atan2 per stance instead of one per sample);
 //   - undisturbed: its mean strength and dip are those of the reference learned on the walk.
 // The reference is the mean of the first few steady stances. Its strength and
 // dip follow every steady stance slowly (another floor), its heading never does: the heading
@@ -75,7 +78,8 @@ class MagHeadingAid {
   MagHeadingDiagnostics diag_;
   // This stance.
   Vec3 sum_w_;
-  real sum_strength_ = 0, sum_strength_sq_ = 0, sum_dip_ = 0, sum_dip_sq_ = 0, stance_s_ = 0;
+  real sum_strength_ = 0, sum_strength_sq_ = 0, stance_s_ = 0;
+  real sum_dip_cos_ = 0, sum_dip_sin_ = 0;  ///< cos and sin of each sample's dip: |f_h| / |f|, -f_z / |f|
   uint32_t n_ = 0;
   // The reference being learned.
   uint32_t candidate_count_ = 0;
