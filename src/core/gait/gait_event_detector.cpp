@@ -39,15 +39,29 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
   const uint64_t index = next_sample_++;
   if (!std::isfinite(s.t_s) || !finite(s.accel_b) || !finite(s.gyro_b)) return false;
   const bool stance = pose.stance;
-  const Vec3 d_w = pose.p_w - p_quiet_w_;
   Held& h = ring_[head_];
-  h = Held{s.t_s, uint32_t(index), s.accel_b.norm(), s.gyro_b, clamped_mm(d_w.x), clamped_mm(d_w.y)};
+  h = Held{s.t_s, uint32_t(index), s.accel_b.norm(), s.gyro_b};
   head_ = (head_ + 1) % kCapacity;
   if (count_ < kCapacity) ++count_;
 
   const real rate = s.gyro_b.norm();
   bool emitted = false;
   switch (phase_) {
+    case Phase::kLanding:
+      if (stance) {
+        if (rate < quiet_rate_) start_stance_at(s, index, pose);  // the next stride's mid-stance
+        if (s.t_s < t_stance_flag_s_ + double(settings_.ic_after_s)) break;
+        emitted = finish_stride(index, pose);
+        phase_ = Phase::kStance;
+        break;
+      }
+      if (s.t_s - t_stance_flag_s_ < double(settings_.min_stance_s)) {  // a flicker: one swing
+        phase_ = Phase::kSwing;
+        break;
+      }
+      // A stance shorter than ic_after_s (running, a quick turn): final as the foot leaves it.
+      emitted = finish_stride(index, pose);
+      [[fallthrough]];
     case Phase::kStance:
       if (stance) {
         if (!seen_stance_ || rate < quiet_rate_) start_stance_at(s, index, pose);
@@ -79,29 +93,26 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
       if (stance) {
         phase_ = Phase::kLanding;
         t_stance_flag_s_ = s.t_s;
+        start_stance_at(s, index, pose);
       }
-      break;
-    case Phase::kLanding:
-      if (!stance) {  // the swing resumed before the landing was final: one swing
-        phase_ = Phase::kSwing;
-        break;
-      }
-      if (s.t_s < t_stance_flag_s_ + double(settings_.ic_after_s)) break;
-      find_events(pose);
-      if (pending_.t_ic_s > pending_.t_tc_s) {
-        pending_.index = ++strides_;
-        pending_.final_sample = index;
-        pending_.p_end_w = pose.p_w;
-        pending_.heading_end_rad = pose.q_b_to_w.yaw();
-        pending_.max_lift_m = max_z_m_ - pending_.p_start_w.z;
-        stride_ = pending_;
-        emitted = true;
-      }
-      phase_ = Phase::kStance;
-      start_stance_at(s, index, pose);
       break;
   }
+  const Vec3 d_w = pose.p_w - pending_.p_start_w;  // from this stride's start, known by now
+  h.dx_mm = clamped_mm(d_w.x);
+  h.dy_mm = clamped_mm(d_w.y);
   return emitted;
+}
+
+bool GaitEventDetector::finish_stride(uint64_t index, const Pose& pose) {
+  find_events(pose);
+  if (!(pending_.t_ic_s - pending_.t_tc_s >= double(settings_.min_swing_s))) return false;
+  pending_.index = ++strides_;
+  pending_.final_sample = index;
+  pending_.p_end_w = pose.p_w;
+  pending_.heading_end_rad = pose.q_b_to_w.yaw();
+  pending_.max_lift_m = max_z_m_ - pending_.p_start_w.z;
+  stride_ = pending_;
+  return true;
 }
 
 Vec3 GaitEventDetector::swing_axis(uint32_t oldest, uint32_t last) const {

@@ -47,6 +47,11 @@ namespace footnav::core {
 
 struct GaitEventSettings {
   real ic_after_s = real(0.15);  ///< s, the heel-strike search ends this long after the stance flag
+  /// s, a shorter stance between two swings is a flicker of the flag: one swing
+  real min_stance_s = real(0.05);
+  /// s, a shorter swing (toe off to heel strike) is a shuffle, no stride: a walking swing lasts
+  /// some 0.35-0.45 s, a running one over 0.25 s (Novacheck, Gait Posture 7:77, 1998)
+  real min_swing_s = real(0.15);
 };
 
 /// One stride's events; sample indices count the calls of update() from 0.
@@ -106,6 +111,7 @@ class GaitEventDetector {
   void measure_swing(uint32_t oldest, uint32_t last, const Vec3& axis, uint32_t tc, uint32_t ic,
                      const Pose& pose_now);
   void start_stance_at(const ImuSample& s, uint64_t index, const Pose& pose);
+  bool finish_stride(uint64_t index, const Pose& pose);  ///< true: a stride, in stride_
   Vec3 swing_axis(uint32_t oldest, uint32_t last) const;
 
   GaitEventSettings settings_;
