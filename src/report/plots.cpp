@@ -17,36 +17,6 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
-std::string svg_open(double w, double h, const std::string& id, const std::string& cls) {
-  return fmt::format(
-      R"(<svg xmlns="http://www.w3.org/2000/svg" id="{}" class="{}" width="{}" height="{}" )"
-      R"(viewBox="0 0 {} {}" font-family="sans-serif">)",
-      xml_escape(id), cls, num(w), num(h), num(w), num(h));
-}
-
-/// A series drawn in a frame: bucketed to 2 values per pixel column when long, broken at
-/// non-finite values, then simplified.
-void append_series(std::string& out, const PlotFrame& f, const std::vector<double>& t,
-                   const std::vector<double>& v, std::string_view attrs) {
-  std::vector<size_t> idx = min_max_buckets(t, v, size_t(std::max(1.0, f.width)));
-  std::vector<Point2> run;
-  std::vector<Point2> all;
-  auto flush = [&] {
-    for (size_t k : decimate_polyline(run, 0.4)) all.push_back(run[k]);
-    all.push_back({NAN, NAN});
-    run.clear();
-  };
-  for (size_t i : idx) {
-    if (t[i] < f.x_lo || t[i] > f.x_hi) continue;
-    if (std::isfinite(v[i]))
-      run.push_back({f.px(t[i]), f.py(v[i])});
-    else
-      flush();
-  }
-  flush();
-  append_path(out, all, attrs);
-}
-
 /// Stance intervals [t0, t1] in s since t_origin, merged when closer than `min_gap_s`.
 std::vector<std::pair<double, double>> stance_intervals(const std::vector<core::Pose>& poses,
                                                         double t_origin, double min_gap_s) {
@@ -63,19 +33,6 @@ std::vector<std::pair<double, double>> stance_intervals(const std::vector<core::
     i = j;
   }
   return out;
-}
-
-void legend(std::string& out, double x, double y,
-            const std::vector<std::pair<std::string, std::string>>& items) {
-  out += R"(<g class="legend" font-size="11">)";
-  for (const auto& [label, style] : items) {
-    out += fmt::format(R"(<line x1="{}" y1="{}" x2="{}" y2="{}" {}/>)", num(x), num(y - 4),
-                       num(x + 18), num(y - 4), style);
-    out += fmt::format(R"(<text x="{}" y="{}" fill="#333">{}</text>)", num(x + 22), num(y),
-                       xml_escape(label));
-    x += 30 + 6.5 * double(label.size());
-  }
-  out += "</g>";
 }
 
 }  // namespace
@@ -336,9 +293,29 @@ void shade_stances(std::string& out, const PlotFrame& f,
   out += "</g>";
 }
 
-/// The ESKF's zero-velocity statistic T and the threshold in force, on one log panel.
+/// Annotated contacts as marks across the plot area (left 56, width w - 70, as the panels):
+/// initial contacts solid, terminal contacts dashed; times on the recording's clock.
+std::string gait_event_marks(const eval::GaitEventTimes& events, double t0, double t_lo, double t_hi, double w,
+                             double h) {
+  const double left = 56, width = w - 70;
+  std::string out = R"(<g class="gait-events" stroke-width="1">)";
+  const auto marks = [&](const std::vector<double>& times, const char* cls, const char* style) {
+    for (double t : times) {
+      const double x = t - t0;
+      if (!(x >= t_lo && x <= t_hi)) continue;
+      out += fmt::format(R"(<line class="{0}" x1="{2}" y1="38" x2="{2}" y2="{3}" {1}/>)", cls, style,
+                         num(left + (x - t_lo) / (t_hi - t_lo) * width), num(h - 30));
+    }
+  };
+  marks(events.ic_s, "truth-ic", R"(stroke="#8a2be2" stroke-opacity="0.7")");
+  marks(events.tc_s, "truth-tc", R"(stroke="#e08a00" stroke-opacity="0.7" stroke-dasharray="3 3")");
+  return out + "</g>";
+}
+
+/// The ESKF's zero-velocity statistic T and the threshold in force, on one log panel, with the
+/// annotated contacts `events` (may be null) over it.
 std::string eskf_gait_panel(const pipeline::TrackResult& result, double t_lo, double t_hi,
-                            double w, double h, std::string out) {
+                            double w, double h, std::string out, const eval::GaitEventTimes* events) {
   const double t0 = result.poses.front().t_s;
   const size_t n = result.poses.size();
   std::vector<double> t(n), stat(n), thr(n);
@@ -369,29 +346,11 @@ std::string eskf_gait_panel(const pipeline::TrackResult& result, double t_lo, do
          {{"statistic T", R"(stroke="#1f5fbf" stroke-width="2")"},
           {"threshold", R"(stroke="#d22" stroke-dasharray="6 3")"},
           {"stance", R"(stroke="#2a2" stroke-opacity="0.4" stroke-width="8")"}});
+  if (events) out += gait_event_marks(*events, t0, t_lo, t_hi, w, h);
   return out + "</svg>";
 }
 
 }  // namespace
-
-/// Annotated contacts as marks across the plot area (left 56, width w - 70, as the panels):
-/// initial contacts solid, terminal contacts dashed; times on the recording's clock.
-std::string gait_event_marks(const eval::GaitEventTimes& events, double t0, double t_lo, double t_hi, double w,
-                             double h) {
-  const double left = 56, width = w - 70;
-  std::string out = R"(<g class="gait-events" stroke-width="1">)";
-  const auto marks = [&](const std::vector<double>& times, const char* cls, const char* style) {
-    for (double t : times) {
-      const double x = t - t0;
-      if (!(x >= t_lo && x <= t_hi)) continue;
-      out += fmt::format(R"(<line class="{0}" x1="{2}" y1="38" x2="{2}" y2="{3}" {1}/>)", cls, style,
-                         num(left + (x - t_lo) / (t_hi - t_lo) * width), num(h - 30));
-    }
-  };
-  marks(events.ic_s, "truth-ic", R"(stroke="#8a2be2" stroke-opacity="0.7")");
-  marks(events.tc_s, "truth-tc", R"(stroke="#e08a00" stroke-opacity="0.7" stroke-dasharray="3 3")");
-  return out + "</g>";
-}
 
 std::string gait_svg(const pipeline::TrackResult& result, const core::GaitDetectorSettings& gait,
                      double t_lo, double t_hi, double w, double h, const std::string& id,
@@ -403,9 +362,7 @@ std::string gait_svg(const pipeline::TrackResult& result, const core::GaitDetect
   const size_t n = result.poses.size();
   if (!(t_hi > t_lo)) t_lo = 0, t_hi = std::max(1e-3, result.poses.back().t_s - t0);
   if (diagnostics_kind(result) == pipeline::DiagnosticsKind::kEskf) {
-    out = eskf_gait_panel(result, t_lo, t_hi, w, h, std::move(out));
-    if (events) out.insert(out.size() - 6, gait_event_marks(*events, t0, t_lo, t_hi, w, h));  // before </svg>
-    return out;
+    return eskf_gait_panel(result, t_lo, t_hi, w, h, std::move(out), events);
   }
   std::vector<double> t(n), a(n), g(n);
   for (size_t i = 0; i < n; ++i) {

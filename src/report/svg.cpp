@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "footnav/report/decimate.hpp"
+
 namespace footnav::report {
 
 std::string xml_escape(std::string_view text) {
@@ -127,6 +129,47 @@ void append_path(std::string& out, const std::vector<Point2>& points_px, std::st
   out += "\" ";
   out += attrs;
   out += "/>";
+}
+
+std::string svg_open(double w, double h, const std::string& id, const std::string& cls) {
+  return fmt::format(
+      R"(<svg xmlns="http://www.w3.org/2000/svg" id="{}" class="{}" width="{}" height="{}" )"
+      R"(viewBox="0 0 {} {}" font-family="sans-serif">)",
+      xml_escape(id), cls, num(w), num(h), num(w), num(h));
+}
+
+void append_series(std::string& out, const PlotFrame& f, const std::vector<double>& t,
+                   const std::vector<double>& v, std::string_view attrs) {
+  std::vector<size_t> idx = min_max_buckets(t, v, size_t(std::max(1.0, f.width)));
+  std::vector<Point2> run;
+  std::vector<Point2> all;
+  auto flush = [&] {
+    for (size_t k : decimate_polyline(run, 0.4)) all.push_back(run[k]);
+    all.push_back({NAN, NAN});
+    run.clear();
+  };
+  for (size_t i : idx) {
+    if (t[i] < f.x_lo || t[i] > f.x_hi) continue;
+    if (std::isfinite(v[i]))
+      run.push_back({f.px(t[i]), f.py(v[i])});
+    else
+      flush();
+  }
+  flush();
+  append_path(out, all, attrs);
+}
+
+void legend(std::string& out, double x, double y,
+            const std::vector<std::pair<std::string, std::string>>& items) {
+  out += R"(<g class="legend" font-size="11">)";
+  for (const auto& [label, style] : items) {
+    out += fmt::format(R"(<line x1="{}" y1="{}" x2="{}" y2="{}" {}/>)", num(x), num(y - 4),
+                       num(x + 18), num(y - 4), style);
+    out += fmt::format(R"(<text x="{}" y="{}" fill="#333">{}</text>)", num(x + 22), num(y),
+                       xml_escape(label));
+    x += 30 + 6.5 * double(label.size());
+  }
+  out += "</g>";
 }
 
 }  // namespace footnav::report

@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace footnav::report {
@@ -38,6 +39,18 @@ struct PlotFrame {
 /// Grid, ticks, tick labels and axis titles of a frame, appended to `out`.
 void draw_axes(std::string& out, const PlotFrame& f, std::string_view x_title,
                std::string_view y_title);
+
+/// The opening <svg> tag of a plot: size, viewBox, id and classes.
+std::string svg_open(double w, double h, const std::string& id, const std::string& cls);
+
+/// A series drawn in a frame: bucketed to 2 values per pixel column when long, broken at
+/// non-finite values, then simplified.
+void append_series(std::string& out, const PlotFrame& f, const std::vector<double>& t,
+                   const std::vector<double>& v, std::string_view attrs);
+
+/// A row of legend entries from (x, y): each a short line in its style and the label.
+void legend(std::string& out, double x, double y,
+            const std::vector<std::pair<std::string, std::string>>& items);
 
 /// `points` as one <path> with attributes `attrs`; a non-finite point breaks the line.
 void append_path(std::string& out, const std::vector<Point2>& points_px, std::string_view attrs);
