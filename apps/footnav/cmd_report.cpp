@@ -82,6 +82,7 @@ int run_report(ReportArgs a) {
   pipeline::TrackOptions options;
   if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options)) return 1;
   options.record_diagnostics = true;
+  options.gait = true;  // the gait section's strides
   std::optional<report::Truth> truth;
   if (!a.truth.empty()) {
     auto t = report::read_truth(a.truth);

@@ -7,12 +7,15 @@ configure_file(report_script.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_script.cp
 add_library(footnav_report
   decimate.cpp
   floors.cpp
+  gait_plots.cpp
+  gait_section.cpp
   html_report.cpp
   manifest_report.cpp
   manifest_truth.cpp
   map_collector.cpp
   plots.cpp
   progress_bar.cpp
+  stride_display.cpp
   svg.cpp
   unwrap.cpp
   truth.cpp

@@ -7,6 +7,7 @@
 
 #include "footnav/pipeline/methods.hpp"
 #include "footnav/report/decimate.hpp"
+#include "footnav/report/gait_section.hpp"
 #include "footnav/report/plots.hpp"
 #include "footnav/report/svg.hpp"
 
@@ -25,6 +26,7 @@ th{background:#f0f0f0}td:first-child,th:first-child{text-align:left}
 #view3d{border:1px solid #ccc;cursor:grab;background:#fbfbfb}
 .scroll{max-height:420px;overflow-y:auto;display:inline-block;border:1px solid #ddd}
 #selfcheck{font-size:10px;color:#999}
+h3{font-size:14px;margin:14px 0 4px}.gait-grid{display:flex;flex-wrap:wrap;gap:6px}
 )";
 
 /// Coordinates as a flat JSON array [x0,y0,z0,x1,...], centimetre resolution.
@@ -160,6 +162,7 @@ std::string html_report(const ReportData& d) {
                        num(st.velocity_error_w.norm(), 3));
   }
   out += "</tbody></table></div>\n";
+  out += gait_section_html(r);
 
   // Data of the 3D view, decimated.
   std::vector<Point3> path;

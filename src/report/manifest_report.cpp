@@ -58,6 +58,7 @@ ManifestReport run_manifest_report(const eval::Manifest& manifest, const std::st
     pipeline::TrackOptions options;
     options.method = method;
     options.record_diagnostics = true;
+    options.gait = true;  // the gait section's strides
     const pipeline::TrackResult tracked = pipeline::track(samples, options);
     if (!tracked.error.empty()) {
       res.error = tracked.error;

@@ -160,6 +160,29 @@
     var e = document.querySelector(selector);
     return e ? e.textContent : "";
   }
+  // The gait section: strides it was given against rows, bars and histogram counts it drew.
+  function gaitCheck() {
+    var section = document.getElementById("gait-section");
+    if (!section) return { present: false };
+    function binCount(id) {
+      var n = 0;
+      document.querySelectorAll("#" + id + " rect.bin").forEach(function (r) { n += Number(r.getAttribute("data-count")); });
+      return { bins: document.querySelectorAll("#" + id + " rect.bin").length, strides: n };
+    }
+    return {
+      present: true,
+      strides: Number(section.getAttribute("data-strides")),
+      stride_rows: section.querySelectorAll("#strides tbody tr").length,
+      summary_rows: section.querySelectorAll("#gait-summary tbody tr").length,
+      walk_rows: section.querySelectorAll("#gait-summary tbody tr[data-bout='0']").length,
+      stance_bars: section.querySelectorAll("#stance-swing .stance-bar").length,
+      swing_bars: section.querySelectorAll("#stance-swing .swing-bar").length,
+      parameter_plots: section.querySelectorAll("svg.stride-parameter").length,
+      stride_length_points: series("#gait-stride_length_m path.stride-points").strokes,
+      stride_length_hist: binCount("hist-stride-length"),
+      stride_time_hist: binCount("hist-stride-time")
+    };
+  }
   var summary = document.getElementById("summary");
   var check = {
     step_markers: document.querySelectorAll("#topview .step-marker").length,
@@ -175,6 +198,7 @@
     gait: series("#gait path.accel, #gait path.gyro, #gait path.statistic"),
     gait_title: text("#gait .gait-title"),
     footprints: document.querySelectorAll("#topview .footprint").length,
+    gait_section: gaitCheck(),
     summary_rows: Array.prototype.map.call(document.querySelectorAll("#summary td:first-child"),
                                            function (td) { return td.textContent; })
   };

@@ -1,7 +1,8 @@
 // The report of one recording: a single self-contained HTML page (styles, data and script
 // inline, nothing fetched) with the summary, the error metrics when truth is given, the top
 // view, an interactive 3D view (canvas, drag to rotate, wheel to zoom), height, heading, the
-// gait segmentation and the per-step table. On load the page checks itself and writes what it
+// gait segmentation, the per-step table and the gait section (gait_section.hpp: the strides of
+// result->strides, tracked with TrackOptions::gait). On load the page checks itself and writes what it
 // drew into <pre id="selfcheck"> (step markers, steps in the summary, inked 3D pixels), which
 // the browser test reads.
 #pragma once
@@ -23,7 +24,7 @@ struct ReportData {
   std::string recording_path;
   std::string format;
   std::string method = "paper";
-  const pipeline::TrackResult* result = nullptr;  ///< with diagnostics for heading and gait
+  const pipeline::TrackResult* result = nullptr;  ///< with diagnostics for heading and gait, strides for the gait section
   core::GaitDetectorSettings gait;                ///< the thresholds the tracker used
   const eval::Trajectory* truth = nullptr;        ///< in the estimate's frame, or null
   std::string truth_label;                        ///< e.g. the truth file
