@@ -2,7 +2,8 @@
 // script into <pre id="selfcheck">) must say that the top view has one marker per step of the
 // summary, the step table one row per step, that the 3D canvas is inked, that the heading and
 // gait plots are drawn for the method's detector, what the summary names, and that a
-// manifest's footprints are drawn; a screenshot is saved under the build tree. Skips when Chromium is not installed
+// manifest's footprints are drawn, that the gait section has one table row and one stance/swing
+// bar per stride of `footnav gait` and its histograms hold every stride; a screenshot is saved under the build tree. Skips when Chromium is not installed
 // (scripts/install-deps.sh --browser installs it; CI does).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -165,6 +166,38 @@ TEST_F(ReportBrowser, PaperMethodShowsItsSegmentsAndCompass) {
   EXPECT_GT(check["gait"]["points"].get<int>(), 100);
   EXPECT_EQ(check["heading"]["strokes"].get<int>(), 1) << check["heading"];
   EXPECT_GT(check["compass"]["points"].get<int>(), 100) << check["compass"];
+}
+
+TEST_F(ReportBrowser, GaitSectionShowsEveryStrideOfFootnavGait) {
+  fs::path rec, truth;
+  ASSERT_NO_FATAL_FAILURE(simulate(&rec, &truth));
+  const fs::path html = dir_ / "gait.html", json = dir_ / "gait.json";
+  ASSERT_EQ(sh(bin_ + " report " + rec.string() + " -q -o " + html.string()), 0);
+  ASSERT_EQ(sh(bin_ + " gait " + rec.string() + " -q --json " + json.string()), 0);
+  const nlohmann::json gait = nlohmann::json::parse(slurp(json), nullptr, false);
+  ASSERT_TRUE(gait.is_object());
+  const int strides = int(gait["strides"].size());
+  int with_stance = 0, bouts = int(gait["bouts"].size());
+  for (const auto& s : gait["strides"]) with_stance += s["stance_time_s"].is_number();
+  ASSERT_GT(strides, 50) << "paper-4 has 110 strides";
+
+  const nlohmann::json check = self_check(html);
+  ASSERT_TRUE(check.is_object());
+  EXPECT_TRUE(check["ok"].get<bool>());
+  const nlohmann::json& g = check["gait_section"];
+  ASSERT_TRUE(g["present"].get<bool>()) << check;
+  EXPECT_EQ(g["strides"].get<int>(), strides) << g;
+  EXPECT_EQ(g["stride_rows"].get<int>(), strides) << g;
+  EXPECT_EQ(g["swing_bars"].get<int>(), strides) << g;
+  EXPECT_EQ(g["stance_bars"].get<int>(), with_stance) << g;
+  EXPECT_EQ(g["parameter_plots"].get<int>(), 6) << g;
+  EXPECT_GT(g["stride_length_points"].get<int>(), 50) << g;
+  EXPECT_GE(g["stride_length_hist"]["bins"].get<int>(), 3) << g;
+  EXPECT_EQ(g["stride_length_hist"]["strides"].get<int>(), strides) << g;
+  EXPECT_EQ(g["stride_time_hist"]["strides"].get<int>(), with_stance) << g;
+  // Every bout and the walk, each with all its parameters.
+  EXPECT_GT(g["walk_rows"].get<int>(), 10) << g;
+  EXPECT_EQ(g["summary_rows"].get<int>(), (bouts + 1) * g["walk_rows"].get<int>()) << g;
 }
 
 TEST_F(ReportBrowser, ManifestReportDrawsTheFootprintsOfAnOpenWalk) {

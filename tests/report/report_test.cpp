@@ -9,16 +9,21 @@
 #include <string>
 
 #include "footnav/report/decimate.hpp"
+#include "footnav/io/read_recording.hpp"
 #include "footnav/report/floors.hpp"
+#include "footnav/report/gait_plots.hpp"
+#include "footnav/report/gait_section.hpp"
 #include "footnav/report/html_report.hpp"
 #include "footnav/report/plots.hpp"
 #include "footnav/report/progress_bar.hpp"
 #include "footnav/report/svg.hpp"
 #include "footnav/report/unwrap.hpp"
 #include "synthetic_walk.hpp"
+#include "test_paths.hpp"
 #include "xml_check.hpp"
 
 namespace fr = footnav::report;
+using footnav::test::add_synthetic_strides;
 using footnav::test::synthetic_walk;
 using footnav::test::xml_fault;
 
@@ -227,6 +232,21 @@ TEST(Plots, EskfGaitPlotShowsItsStatisticAndThreshold) {
   EXPECT_EQ(count(paper, "class=\"accel\""), 1u);
 }
 
+TEST(Plots, EskfGaitPlotDrawsTheAnnotatedContactsInsideItsSvg) {
+  const auto walk = eskf_walk();
+  footnav::eval::GaitEventTimes events;
+  events.ic_s = {10.4, 11.4, 12.4};
+  events.tc_s = {10.0, 11.0};
+  const std::string gait = fr::gait_svg(walk, {}, 0, 0, 900, 340, "gait", &events);
+  EXPECT_EQ(xml_fault(gait), "");
+  EXPECT_EQ(count(gait, "class=\"truth-ic\""), 3u);
+  EXPECT_EQ(count(gait, "class=\"truth-tc\""), 2u);
+  // The marks are over the panel: after its last series, before the one closing tag.
+  EXPECT_GT(gait.find("class=\"truth-ic\""), gait.find("class=\"threshold\""));
+  EXPECT_EQ(count(gait, "</svg>"), 1u);
+  EXPECT_EQ(gait.substr(gait.size() - 6), "</svg>");
+}
+
 TEST(HtmlReport, SummaryShowsWhatApplies) {
   footnav::pipeline::Summary s;
   s.distance_2d_m = 100;
@@ -295,6 +315,135 @@ TEST(HtmlReport, OneHourStaysUnderAFewMegabytes) {
     ++svgs;
   }
   EXPECT_GE(svgs, 5u);
+}
+
+namespace {
+
+/// The part of `html` from `open` to the next `close`, or "" without `open`.
+std::string between(const std::string& html, const std::string& open, const std::string& close) {
+  const size_t a = html.find(open);
+  if (a == std::string::npos) return "";
+  return html.substr(a, html.find(close, a) - a);
+}
+
+/// The sum of the data-count of a histogram's bins.
+size_t binned(const std::string& svg) {
+  std::regex re("class=\"bin\" data-count=\"([0-9]+)\"");
+  size_t n = 0;
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it)
+    n += std::stoul((*it)[1]);
+  return n;
+}
+
+void expect_well_formed_svgs(const std::string& html) {
+  for (size_t p = html.find("<svg"); p != std::string::npos; p = html.find("<svg", p + 1)) {
+    const size_t e = html.find("</svg>", p);
+    ASSERT_NE(e, std::string::npos);
+    EXPECT_EQ(xml_fault(std::string_view(html).substr(p, e + 6 - p)), "") << html.substr(p, 80);
+  }
+}
+
+}  // namespace
+
+TEST(GaitSection, SyntheticWalkHasARowAndABarPerStrideAndItsBouts) {
+  auto walk = synthetic_walk(60, 100, 0);
+  add_synthetic_strides(&walk, 2);
+  const size_t n = walk.strides.size();
+  ASSERT_GT(n, 40u);
+  fr::ReportData d;
+  d.result = &walk;
+  const std::string html = fr::html_report(d);
+  const std::string section = between(html, "<section id=\"gait-section\"", "</section>");
+  ASSERT_FALSE(section.empty());
+  EXPECT_NE(section.find("data-strides=\"" + std::to_string(n) + "\""), std::string::npos);
+  expect_well_formed_svgs(section);
+  // One row per stride, one bar of swing per stride, stance for all but the first of a bout.
+  EXPECT_EQ(count(between(section, "<table id=\"strides\"", "</table>"), "<tr><td>"), n);
+  EXPECT_EQ(count(section, "class=\"swing-bar\""), n);
+  EXPECT_EQ(count(section, "class=\"stance-bar\""), n - 2);
+  // The histograms count every stride with the figure once.
+  EXPECT_EQ(binned(between(section, "id=\"hist-stride-length\"", "</svg>")), n);
+  EXPECT_EQ(binned(between(section, "id=\"hist-stride-time\"", "</svg>")), n - 2);
+  EXPECT_EQ(count(section, "class=\"plot stride-parameter\""), 6u);
+  EXPECT_EQ(count(section, "class=\"stride-points\""), 6u);
+  // Two bouts and the walk, every parameter of each: its mean, SD and CV.
+  const std::string summary = between(section, "<table id=\"gait-summary\"", "</table>");
+  const size_t params = count(summary, "<tr data-bout=\"0\">");
+  EXPECT_EQ(params, 14u);
+  EXPECT_EQ(count(summary, "<tr data-bout=\"1\">"), params);
+  EXPECT_EQ(count(summary, "<tr data-bout=\"2\">"), params);
+  // Shown in cm, deg and %, the data SI: 0.12 m lift, 0.35 rad, 60 % stance.
+  EXPECT_NE(section.find("<th>max lift (cm)</th>"), std::string::npos);
+  EXPECT_NE(summary.find("<td>max lift (cm)</td><td>" + std::to_string(n) + "</td><td>12</td><td>0</td><td>0</td>"),
+            std::string::npos);
+  EXPECT_NE(summary.find("<td>pitch at initial contact (deg)</td><td>" + std::to_string(n) + "</td><td>20.1</td>"),
+            std::string::npos);
+  EXPECT_NE(summary.find("<td>stance (%)</td><td>" + std::to_string(n - 2) + "</td><td>60</td>"), std::string::npos);
+}
+
+TEST(GaitSection, WalkWithoutStridesSaysSo) {
+  const auto walk = synthetic_walk(30, 100, 0);
+  const std::string section = fr::gait_section_html(walk);
+  EXPECT_NE(section.find("data-strides=\"0\""), std::string::npos);
+  EXPECT_NE(section.find("no strides found"), std::string::npos);
+  EXPECT_EQ(count(section, "<svg"), 0u);
+}
+
+TEST(GaitSection, HistogramBinsAreRoundAndHoldEveryValue) {
+  auto walk = synthetic_walk(200, 50, 0);
+  add_synthetic_strides(&walk);
+  const std::string svg = fr::stride_histogram_svg(walk.strides, "stride_length_m", 440, 220, "h");
+  EXPECT_EQ(xml_fault(svg), "");
+  EXPECT_EQ(binned(svg), walk.strides.size());
+  const size_t bins = count(svg, "class=\"bin\"");
+  EXPECT_GE(bins, 4u);
+  EXPECT_LE(bins, 31u);
+}
+
+TEST(GaitSection, OneHourOfStridesKeepsTheReportUnderAFewMegabytes) {
+  auto walk = synthetic_walk(3600, 200, 12);
+  add_synthetic_strides(&walk, 3);
+  fr::ReportData d;
+  d.result = &walk;
+  const std::string html = fr::html_report(d);
+  EXPECT_LT(html.size(), 3u << 20) << html.size();
+  std::printf("one hour with %zu strides: report %zu bytes\n", walk.strides.size(), html.size());
+  EXPECT_EQ(count(between(html, "<table id=\"strides\"", "</table>"), "<tr><td>"), walk.strides.size());
+  EXPECT_EQ(count(html, "class=\"swing-bar\""), walk.strides.size());
+  // Dots are thinned to at most 2 per pixel column of the 370 px wide plots.
+  EXPECT_LE(count(between(html, "id=\"gait-stride_length_m\"", "</svg>"), "h0"), 2u * 370);
+}
+
+TEST(GaitSection, RealRecordingHasARowPerStrideOfTheTracker) {
+  const std::string data = footnav::test::data_dir();
+  if (data.empty()) GTEST_SKIP() << "shared datasets absent (FOOTNAV_DATA)";
+  // gaitmap's sample: 2 x 20 m, walk, turn, walk back, its left foot.
+  footnav::io::ReadOptions read;
+  read.format = "gaitmap-csv";
+  read.sensor = "left_sensor";
+  auto rec = footnav::io::read_recording(data + "/gaitmap/imu_sample.csv", read);
+  ASSERT_TRUE(rec.ok()) << rec.error().to_string();
+  footnav::pipeline::TrackOptions options;
+  options.record_diagnostics = true;
+  options.gait = true;
+  const auto tracked = footnav::pipeline::track(rec.value().samples, options);
+  ASSERT_TRUE(tracked.error.empty()) << tracked.error;
+  const size_t n = tracked.strides.size();
+  ASSERT_GT(n, 15u);  // some 2 x 14 strides of 1.4 m, less those of the turn and the ends
+  fr::ReportData d;
+  d.result = &tracked;
+  const std::string html = fr::html_report(d);
+  const std::string section = between(html, "<section id=\"gait-section\"", "</section>");
+  expect_well_formed_svgs(section);
+  EXPECT_EQ(count(between(section, "<table id=\"strides\"", "</table>"), "<tr><td>"), n);
+  EXPECT_EQ(count(section, "class=\"swing-bar\""), n);
+  size_t with_stride_time = 0;
+  for (double v : fr::stride_values(tracked.strides, "stride_time_s")) with_stride_time += std::isfinite(v);
+  EXPECT_EQ(count(section, "class=\"stance-bar\""), with_stride_time);
+  EXPECT_EQ(binned(between(section, "id=\"hist-stride-length\"", "</svg>")), n);
+  EXPECT_EQ(binned(between(section, "id=\"hist-stride-time\"", "</svg>")), with_stride_time);
+  // The existing pieces stay: one step row per step.
+  EXPECT_EQ(count(between(html, "<table id=\"steps\"", "</table>"), "<tr><td>"), tracked.steps.size());
 }
 
 TEST(ProgressBar, RendersAndStaysSilentWhenDisabled) {

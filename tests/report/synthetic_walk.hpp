@@ -1,11 +1,12 @@
 // A tracked walk made up for the report tests (no tracker involved): strides of 1.2 m every
 // second (0.4 s swing, 0.6 s stance) around a 20 m square, with an optional flight of stairs
 // of `stair_strides` strides rising 0.35 m each after the first side, and diagnostics that
-// look like a foot's (high filtered squares in swing).
+// look like a foot's (high filtered squares in swing); add_synthetic_strides gives it strides.
 #pragma once
 
 #include <cmath>
 
+#include "footnav/core/gait/gait_analyzer.hpp"
 #include "footnav/pipeline/track.hpp"
 
 namespace footnav::test {
@@ -67,6 +68,43 @@ inline pipeline::TrackResult synthetic_walk(double duration_s, double rate_hz, i
   r.summary.duration_s = n ? r.poses.back().t_s : 0;
   r.summary.steps = uint32_t(r.steps.size());
   return r;
+}
+
+/// The strides of synthetic_walk's steps, made up to match it (no gait analyzer involved):
+/// toe off where a step starts, heel strike 0.4 s later, 1 s strides of 0.6 s stance, a stride
+/// length of 1.2 m +- 4 cm and a max lift of 12 cm. `bouts` bouts of equal length; the first
+/// stride of each has no stride time, stance time, shares, cadence or speed (NaN), as measured.
+inline void add_synthetic_strides(pipeline::TrackResult* r, uint32_t bouts = 1) {
+  const size_t n = r->steps.size();
+  for (size_t i = 0; i < n; ++i) {
+    const core::StepEvent& st = r->steps[i];
+    core::MeasuredStride m;
+    m.events.index = uint32_t(i + 1);
+    m.events.t_tc_s = st.t_start_s;
+    m.events.t_ic_s = st.t_start_s + 0.4;
+    m.events.t_ms_s = st.t_start_s - 0.3;
+    m.events.p_start_w = st.p_start_w;
+    m.events.p_end_w = st.p_end_w;
+    core::StrideParameters& p = m.parameters;
+    p.bout = uint32_t(1 + i * bouts / n);
+    const bool first = i == 0 || r->strides.back().parameters.bout != p.bout;
+    const core::real none = NAN;
+    p.stride_time_s = first ? none : core::real(1.0);
+    p.stance_time_s = first ? none : core::real(0.6);
+    p.swing_time_s = core::real(0.4);
+    p.stance_share = first ? none : core::real(0.6);
+    p.swing_share = first ? none : core::real(0.4);
+    p.cadence_steps_per_min = first ? none : core::real(120);
+    p.stride_length_m = core::real(1.2 + 0.04 * std::sin(double(i)));
+    p.gait_speed_mps = first ? none : p.stride_length_m;
+    p.height_change_m = st.p_end_w.z - st.p_start_w.z;
+    p.max_lift_m = core::real(0.12);
+    p.lateral_excursion_m = core::real(0.03);
+    p.turning_angle_rad = 0;
+    p.pitch_ic_rad = core::real(0.35);
+    p.pitch_tc_rad = core::real(-0.9);
+    r->strides.push_back(m);
+  }
 }
 
 }  // namespace footnav::test
