@@ -5,17 +5,17 @@
 
 namespace footnav::io {
 
-namespace {
-
-/// Counts and sample indices as integers, the rest to 1 us, 1 um, 1 urad.
-bool is_integer_column(std::string_view name) {
+bool is_integer_stride_column(std::string_view name) {
   return name == "stride" || name == "bout" || (name.size() > 7 && name.substr(name.size() - 7) == "_sample");
 }
 
-/// Nothing for a value the stride does not have.
+namespace {
+
+/// Counts and sample indices as integers, the rest to 1 us, 1 um, 1 urad; nothing for a value
+/// the stride does not have.
 void write_value(AtomicFileWriter& w, std::string_view name, double v) {
   if (!std::isfinite(v)) return;
-  if (is_integer_column(name))
+  if (is_integer_stride_column(name))
     w.write_uint(uint64_t(v));
   else
     w.write_fixed(v, 6);
@@ -58,7 +58,7 @@ void StridesCsvWriter::add(const core::MeasuredStride& stride) {
     if (!first) w.put(',');
     first = false;
     if (!std::isfinite(v)) return;
-    if (is_integer_column(name))
+    if (is_integer_stride_column(name))
       w.write_uint(uint64_t(v));
     else
       w.write_fixed(v, 6);

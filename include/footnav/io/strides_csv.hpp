@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -13,6 +14,10 @@
 #include "footnav/io/error.hpp"
 
 namespace footnav::io {
+
+/// True for the columns that are counts or sample indices (stride, bout, *_sample), written as
+/// integers; the others are written to 1 us, 1 um, 1 urad (6 decimals of the SI unit).
+bool is_integer_stride_column(std::string_view name);
 
 /// "stride,bout,t_ms_s,...": the column names, without a line end.
 std::string stride_csv_header();
