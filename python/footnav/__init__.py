@@ -8,6 +8,8 @@ body frame to the world (q_b_to_w); the accelerometer reads specific force (+g u
     res = footnav.track(rec.t, rec.accel, rec.gyro, rec.mag, method="eskf")
     res.position          # (N, 3) m, ENU
     res.steps["p_end_w"]  # (K, 3) m, where each step ended
+    g = footnav.gait("walk.csv", method="eskf")
+    g["stride_length_m"], g["walk"]["parameters"]["stride_time_s"]["mean"]  # m; s
 
     strides, summaries, _ = footnav.cohort("manifest.json")  # many recordings, with Dask
 """
@@ -28,6 +30,7 @@ from ._core import (
     track,
 )
 from ._cohort import Cohort, cohort
+from ._gait import gait
 
 __all__ = [
     "Cohort",
@@ -41,6 +44,7 @@ __all__ = [
     "cohort",
     "default_settings",
     "evaluate",
+    "gait",
     "method_descriptions",
     "methods",
     "read",

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "arrays.hpp"
+#include "gait.hpp"
 #include "footnav/eval/manifest.hpp"
 #include "footnav/eval/results.hpp"
 #include "footnav/eval/run_manifest.hpp"
@@ -104,6 +105,22 @@ PyTrackResult track(py::handle t, py::handle accel, py::handle gyro, py::handle 
   if (!r.error.empty()) throw py::value_error(r.error);
   write_maps_of(r, maps);
   return make_result(method, std::move(r.poses), r.steps, r.summary);
+}
+
+/// footnav.gait on arrays: the strides of pipeline::track with gait analysis on, and the bout
+/// and walk summaries, as `footnav gait` computes them.
+py::dict gait(py::handle t, py::handle accel, py::handle gyro, py::handle mag, const std::string& method,
+              bool check_finite, const py::kwargs& settings) {
+  pipeline::TrackOptions options = options_of(method, settings);
+  options.gait = true;
+  const SampleArrays arrays(t, accel, gyro, mag, check_finite);
+  pipeline::TrackResult r;
+  {
+    py::gil_scoped_release release;
+    r = pipeline::track(arrays.size(), [&arrays](size_t i, core::ImuSample* s) { arrays.at(i, s); }, options);
+  }
+  if (!r.error.empty()) throw py::value_error(r.error);
+  return gait_dict(r.strides);
 }
 
 /// For bench_overhead.py: seconds of pipeline::track alone on these samples (converted first,
@@ -238,6 +255,12 @@ geojson, gpx: paths of map files to write, as `footnav track --geojson/--gpx` do
 they need origin, (lat_deg, lon_deg[, north_deg]) or "LAT,LON[,NORTH_DEG]": where the walk
 started. start_utc_s: the UTC time of t = 0 (s since 1970) for the GPX times; map_name: the
 track's name in the files.
+)doc");
+  m.def("_gait", &gait, py::arg("t"), py::arg("accel"), py::arg("gyro"), py::arg("mag") = py::none(),
+        py::arg("method") = pipeline::default_method(), py::kw_only(), py::arg("check_finite") = true, R"doc(
+The gait analysis of a whole recording (footnav.gait on arrays): arguments as for track. Returns
+{column: (K,) array} for every column of `footnav gait --csv`, with "bouts", "walk" (the
+summaries of `footnav gait --json`).
 )doc");
   m.def("_core_seconds", &core_seconds, py::arg("t"), py::arg("accel"), py::arg("gyro"),
         py::arg("mag") = py::none(), py::arg("method") = pipeline::default_method(),
