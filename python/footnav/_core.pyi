@@ -92,6 +92,28 @@ def track(
     "_" (see default_settings). Raises ValueError on wrong shapes, NaN (when check_finite) and
     unknown settings."""
 
+StrideColumns = dict[str, npt.NDArray[Any]]
+"""{column: (K,) array}, one key per column of `footnav gait --csv`, in its order: stride, bout
+(int64, 1-based), t_ms_s, t_tc_s, t_ic_s (s: mid-stance before, toe off, heel strike),
+ms_sample, tc_sample, ic_sample (int64, 0-based), stride_time_s, stance_time_s, swing_time_s
+(s), stance_share, swing_share (0..1), cadence_steps_per_min (1/min), stride_length_m,
+gait_speed_mps (m/s), height_change_m, max_lift_m, lateral_excursion_m (m), turning_angle_rad,
+pitch_ic_rad, pitch_tc_rad (rad); float64, NaN where a stride has no value."""
+
+def _gait(
+    t: ArrayLike,
+    accel: ArrayLike,
+    gyro: ArrayLike,
+    mag: Optional[ArrayLike] = None,
+    method: str = "eskf",
+    *,
+    check_finite: bool = True,
+    **settings: Any,
+) -> dict[str, Any]:
+    """footnav.gait on arrays: StrideColumns, with "bouts" (a list of {"bout", "strides",
+    "t_start_s", "t_end_s", "parameters": {name: {"n", "mean", "sd", "cv"}}}) and "walk" (the
+    same over the whole walk, bout 0, or None without strides)."""
+
 def read(
     path: str,
     format: str = "auto",
@@ -126,6 +148,8 @@ class Tracker:
         check_finite: bool = True,
         keep_history: bool = True,
         on_step: Optional[Callable[[np.void], Any]] = None,
+        gait: bool = True,
+        on_stride: Optional[Callable[[dict[str, Union[int, float]]], Any]] = None,
         **settings: Any,
     ) -> None: ...
     def push(
@@ -136,9 +160,15 @@ class Tracker:
         mag: Optional[ArrayLike] = None,
     ) -> npt.NDArray[np.void]:
         """One sample (t scalar, (3,) vectors) or a block ((N,), (N, 3)); returns the steps
-        (STEP_DTYPE) that ended within them."""
+        (STEP_DTYPE) that ended within them (on_stride gets the strides that became final)."""
     def finish(self) -> npt.NDArray[np.void]:
-        """The end of the input: the last step (STEP_DTYPE) if it waited for its stance to end."""
+        """The end of the input: the last step (STEP_DTYPE) if it waited for its stance to end;
+        the last poses go to the gait analysis as they are."""
+    def pop_strides(self) -> StrideColumns:
+        """The strides that became final since the last call (needs gait=True)."""
+    def gait(self) -> dict[str, Any]:
+        """Every stride so far with "bouts" and "walk", as footnav.gait returns them (needs
+        gait=True and keep_history=True)."""
     def result(self) -> TrackResult:
         """Everything pushed so far, final poses (needs keep_history=True)."""
     def pose(self) -> dict[str, Any]:
@@ -150,3 +180,6 @@ class Tracker:
     def samples(self) -> int: ...
     @property
     def steps(self) -> int: ...
+    @property
+    def strides(self) -> int:
+        """Strides final so far."""
