@@ -115,7 +115,7 @@ bool GaitEventDetector::finish_stride(uint64_t index, const Pose& pose) {
   return true;
 }
 
-Vec3 GaitEventDetector::swing_axis(uint32_t oldest, uint32_t last) const {
+Vec3 GaitEventDetector::swing_axis(uint32_t flat, uint32_t oldest, uint32_t last) const {
   // Principal eigenvector of the swing's sum of g g^T (g without its component along the
   // stance's vertical, so that a turning step still gives its pitch axis) by power iteration, started from the
   // column of the largest diagonal term (never orthogonal to the dominant axis in practice).
@@ -132,9 +132,10 @@ Vec3 GaitEventDetector::swing_axis(uint32_t oldest, uint32_t last) const {
   // The sign: the swing starts and ends flat, and the heel-up pitch before toe off is larger
   // than the toe-up pitch at heel strike (walking: some 60 against 20 degrees, Perry, Gait
   // Analysis, 1992), so the largest excursion of the integrated rate is the heel-up one. Make it
-  // negative: the swing's forward rotation is then positive.
+  // negative: the swing's forward rotation is then positive. Integrated from the foot flat at
+  // mid-stance: the flag's swing starts with the heel already up.
   double angle = 0, low = 0, high = 0;
-  for (uint32_t age = oldest; age-- > last;) {
+  for (uint32_t age = flat; age-- > last;) {
     const Held& h = held(age);
     angle += double(h.gyro_b.dot(v)) * (h.t_s - held(age + 1).t_s);
     low = angle < low ? angle : low;
@@ -153,7 +154,9 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
   while (last < oldest && held(last).t_s > t_stance_flag_s_) ++last;
   pending_.tc_sample = sample_of(held(oldest));
   pending_.ic_sample = sample_of(held(last));
-  const Vec3 axis = swing_axis(oldest, last);
+  uint32_t flat = oldest;  // mid-stance, or the oldest held sample if it is older
+  while (flat + 1 < count_ && held(flat + 1).t_s >= pending_.t_ms_s) ++flat;
+  const Vec3 axis = swing_axis(flat, oldest, last);
   if (axis.squared_norm() == 0) return;
   auto rate = [this, &axis](uint32_t age) { return held(age).gyro_b.dot(axis); };
   uint32_t peak = oldest;
@@ -168,12 +171,17 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
     if (held(age).accel_norm > held(tc).accel_norm) tc = age;
   pending_.t_tc_s = held(tc).t_s;
   pending_.tc_sample = sample_of(held(tc));
-  // Initial contact: the first downward crossing after the peak.
+  // Initial contact: the first downward crossing after the peak. In a step the flag held
+  // long enough for a swing, a crossing right after toe off is the rate wavering in a turn: the
+  // contact is searched a shortest swing after it.
   uint32_t ic = last;
+  const double min_swing_s = double(settings_.min_swing_s);
+  const bool a_step = t_stance_flag_s_ - t_swing_flag_s_ >= 2 * min_swing_s;
+  const double earliest_ic_s = a_step ? pending_.t_tc_s + min_swing_s : pending_.t_tc_s;
   for (uint32_t age = peak; age-- > 0;) {
     const real r0 = rate(age + 1);
     const real r1 = rate(age);
-    if (r0 >= 0 && r1 < 0) {
+    if (r0 >= 0 && r1 < 0 && held(age).t_s >= earliest_ic_s) {
       const Held& before = held(age + 1);
       const Held& h = held(age);
       const double f = double(r0 / (r0 - r1));
@@ -183,15 +191,13 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
       break;
     }
   }
-  measure_swing(oldest, last, axis, tc, ic, pose_now);
+  measure_swing(flat, oldest, last, axis, tc, ic, pose_now);
 }
 
-void GaitEventDetector::measure_swing(uint32_t oldest, uint32_t last, const Vec3& axis, uint32_t tc, uint32_t ic,
+void GaitEventDetector::measure_swing(uint32_t flat, uint32_t oldest, uint32_t last, const Vec3& axis, uint32_t tc, uint32_t ic,
                                       const Pose& pose_now) {
   // Pitch: the sagittal rate integrated from mid-stance, the foot flat (the stance flag lags
-  // the heel's rise, so the rise is integrated too); from the oldest held sample if it is older.
-  uint32_t flat = oldest;
-  while (flat + 1 < count_ && held(flat + 1).t_s >= pending_.t_ms_s) ++flat;
+  // the heel's rise, so the rise is integrated too).
   double angle = 0;
   pending_.pitch_tc_rad = pending_.pitch_ic_rad = 0;
   for (uint32_t age = flat; age-- > 0;) {

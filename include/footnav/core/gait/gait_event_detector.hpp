@@ -108,11 +108,11 @@ class GaitEventDetector {
   const Held& held(uint32_t age) const;  ///< age 0: the newest
   uint64_t sample_of(const Held& h) const;
   void find_events(const Pose& pose_now);
-  void measure_swing(uint32_t oldest, uint32_t last, const Vec3& axis, uint32_t tc, uint32_t ic,
+  void measure_swing(uint32_t flat, uint32_t oldest, uint32_t last, const Vec3& axis, uint32_t tc, uint32_t ic,
                      const Pose& pose_now);
   void start_stance_at(const ImuSample& s, uint64_t index, const Pose& pose);
   bool finish_stride(uint64_t index, const Pose& pose);  ///< true: a stride, in stride_
-  Vec3 swing_axis(uint32_t oldest, uint32_t last) const;
+  Vec3 swing_axis(uint32_t flat, uint32_t oldest, uint32_t last) const;
 
   GaitEventSettings settings_;
   Held ring_[kCapacity];
