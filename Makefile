@@ -42,7 +42,8 @@ stance-model: configure
 	@$(BUILD)/tools/train_stance/train_stance --data $(FOOTNAV_DATA) --write $(CURDIR)/include/footnav/core/detectors/stance_model_params.hpp
 
 # The core on the Cortex-M3 (docs/firmware.md). `make size` ends with the lines
-# "paper flash=N ram=N" and "eskf flash=N ram=N" (bytes, the tracker alone).
+# "paper flash=N ram=N", "eskf flash=N ram=N" (bytes, the tracker alone) and "gait flash=N
+# ram=N" (the gait analyzer beside the eskf), and fails when one is over its budget.
 TOOLCHAIN := $(CURDIR)/cmake/toolchains/arm-none-eabi.cmake
 FW_SIZE_DIR ?= $(BUILD)/firmware-size
 QEMU_ARM := $(shell command -v qemu-system-arm 2>/dev/null)

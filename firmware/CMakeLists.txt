@@ -2,7 +2,7 @@
 # exceptions, RTTI or heap. Configure with the cross toolchain:
 #   cmake -S firmware -B build-cortex-m3 --toolchain cmake/toolchains/arm-none-eabi.cmake \
 #         [-DFOOTNAV_FW_TABLE=<walk_table.inc from footnav_fw_table>]
-# Images: size_baseline / size_paper [/ size_eskf] (linked for the STM32F103C8, 64 KB / 20 KB),
+# Images: size_baseline / size_paper [/ size_eskf / size_eskf_gait] (linked for the STM32F103C8, 64 KB / 20 KB),
 # walk (for qemu's lm3s6965evb, needs the generated table), and the board example.
 cmake_minimum_required(VERSION 3.25)
 project(footnav_firmware LANGUAGES C CXX ASM)
@@ -73,6 +73,7 @@ footnav_size_image(size_baseline 0)
 footnav_size_image(size_paper 1)
 if(FOOTNAV_FW_HAVE_ESKF)
   footnav_size_image(size_eskf 2)
+  footnav_size_image(size_eskf_gait 3)  # minus size_eskf: the gait analyzer alone
 endif()
 
 if(FOOTNAV_FW_TABLE)
@@ -88,7 +89,8 @@ endif()
 # The board loop of examples/, built (not run) for the STM32F103C8.
 add_subdirectory(${FOOTNAV_ROOT}/examples/stm32f103_board examples)
 
-# `cmake --build <dir> --target size-report`: flash and RAM of each tracker alone.
+# `cmake --build <dir> --target size-report`: flash and RAM of each tracker alone, and of the
+# gait analyzer beside the ESKF.
 find_program(FOOTNAV_QEMU_ARM qemu-system-arm)
 string(REPLACE ";" "," size_image_list "${size_images}")
 add_custom_target(size-report

@@ -1,6 +1,7 @@
 // The size images: the same loop with and without a tracker, so that the difference of the
 // two is the tracker alone (its code, the soft-float and libm routines it pulls in, its
-// state). FOOTNAV_FW_TRACKER selects: 0 none (baseline), 1 paper method, 2 eskf. Run under
+// state). FOOTNAV_FW_TRACKER selects: 0 none (baseline), 1 paper method, 2 eskf, 3 eskf with
+// the gait analysis beside it on its poses (minus image 2: the gait analyzer alone). Run under
 // qemu, each prints its stack high-water mark. Inputs are volatile so nothing folds away.
 #include <cstdint>
 
@@ -8,8 +9,11 @@
 #include "walk_record.hpp"
 #if FOOTNAV_FW_TRACKER == 1
 #include "footnav/core/paper/paper_tracker.hpp"
-#elif FOOTNAV_FW_TRACKER == 2
+#elif FOOTNAV_FW_TRACKER == 2 || FOOTNAV_FW_TRACKER == 3
 #include "footnav/core/eskf/eskf_tracker.hpp"
+#endif
+#if FOOTNAV_FW_TRACKER == 3
+#include "footnav/core/gait/gait_analyzer.hpp"
 #endif
 
 namespace {
@@ -19,8 +23,11 @@ volatile uint8_t g_hmc[footnav::core::hmc5883l::kDataBytes] = {0, 200, 0xFF, 0x1
 volatile float g_sink;
 #if FOOTNAV_FW_TRACKER == 1
 footnav::core::PaperTracker tracker;
-#elif FOOTNAV_FW_TRACKER == 2
+#elif FOOTNAV_FW_TRACKER == 2 || FOOTNAV_FW_TRACKER == 3
 footnav::core::EskfTracker tracker;
+#endif
+#if FOOTNAV_FW_TRACKER == 3
+footnav::core::GaitAnalyzer gait;
 #endif
 }  // namespace
 
@@ -37,6 +44,9 @@ int main() {
 #if FOOTNAV_FW_TRACKER
     const auto out = tracker.push(s);
     g_sink = out.pose.p_w.x + float(out.step_ended);
+#if FOOTNAV_FW_TRACKER == 3
+    if (gait.update(s, out.pose)) g_sink = gait.stride().parameters.stride_length_m;
+#endif
 #else
     g_sink = s.accel_b.x + s.gyro_b.x + s.mag_b.x;
 #endif

@@ -1,14 +1,16 @@
 # Flash and RAM of each tracker alone: its size image minus the baseline image (same loop,
-# no tracker). flash = text + data, RAM = data + bss (+ the stack it adds, measured under
-# qemu when qemu-system-arm is there). Prints "<name> flash=N ram=N" lines, bytes.
+# no tracker); and of the gait analyzer alone: the image of the ESKF with it minus the ESKF's.
+# flash = text + data, RAM = data + bss (+ the stack it adds, measured under qemu when
+# qemu-system-arm is there). Prints "<name> flash=N ram=N" lines, bytes, and fails when one is
+# over its budget or a whole image does not fit the STM32F103C8 (64 KB flash, 20 KB RAM).
 cmake_minimum_required(VERSION 3.25)
 if(IMAGES)
   string(REPLACE "," ";" IMAGES "${IMAGES}")
 else()
   # Every size image in DIR: size_<name>.elf (not the _qemu twins).
-  # The paper method first, then eskf, as the report's last two lines.
+  # The paper method first, then eskf, then the gait analyzer, as the report's last lines.
   set(IMAGES "")
-  foreach(n size_baseline size_paper size_eskf)
+  foreach(n size_baseline size_paper size_eskf size_eskf_gait)
     if(EXISTS ${DIR}/${n}.elf)
       list(APPEND IMAGES ${n})
     endif()
@@ -49,20 +51,52 @@ message("baseline (start-up, decoding, semihosting): flash=${base_flash} static_
 if(NOT QEMU)
   message("(no qemu-system-arm: RAM below is the static state only, without the stack)")
 endif()
+# Budgets, bytes (docs/firmware.md): each part alone, flash and RAM (static + stack).
+set(budget_flash_paper 32768)
+set(budget_ram_paper 8192)
+set(budget_flash_eskf 57344)
+set(budget_ram_eskf 12288)
+# The gait analyzer: its 256 held samples of 32 B (8 KB), the stride's state, its code.
+set(budget_flash_gait 8192)
+set(budget_ram_gait 10240)
+set(chip_flash 65536)
+set(chip_ram 20480)
+
 set(lines "")
+set(over "")
 foreach(img ${IMAGES})
   if(img STREQUAL "size_baseline")
     continue()
   endif()
-  string(REPLACE "size_" "" name ${img})
+  # What the image adds to its reference: the tracker to the baseline, the gait analyzer to
+  # the ESKF alone.
+  if(img STREQUAL "size_eskf_gait")
+    set(name gait)
+    set(ref size_eskf)
+  else()
+    string(REPLACE "size_" "" name ${img})
+    set(ref size_baseline)
+  endif()
   image_size(${DIR}/${img}.elf f r)
   image_stack(${DIR}/${img}_qemu.elf st)
-  math(EXPR df "${f} - ${base_flash}")
-  math(EXPR ds "${r} - ${base_ram}")
-  math(EXPR dst "${st} - ${base_stack}")
+  image_size(${DIR}/${ref}.elf ref_flash ref_ram)
+  image_stack(${DIR}/${ref}_qemu.elf ref_stack)
+  math(EXPR df "${f} - ${ref_flash}")
+  math(EXPR ds "${r} - ${ref_ram}")
+  math(EXPR dst "${st} - ${ref_stack}")
   math(EXPR dr "${ds} + ${dst}")
-  message("${name}: flash=${df} static_ram=${ds} stack=${dst} (image ${f} / ${r} bytes of 65536 / 20480)")
+  math(EXPR whole_ram "${r} + ${st}")
+  message("${name}: flash=${df} static_ram=${ds} stack=${dst} (image ${f} / ${whole_ram} bytes of ${chip_flash} / ${chip_ram})")
   list(APPEND lines "${name} flash=${df} ram=${dr}")
+  if(DEFINED budget_flash_${name} AND df GREATER budget_flash_${name})
+    list(APPEND over "${name}: flash ${df} B over its budget of ${budget_flash_${name}} B")
+  endif()
+  if(DEFINED budget_ram_${name} AND dr GREATER budget_ram_${name})
+    list(APPEND over "${name}: RAM ${dr} B over its budget of ${budget_ram_${name}} B")
+  endif()
+  if(f GREATER chip_flash OR whole_ram GREATER chip_ram)
+    list(APPEND over "${img}: the whole image, ${f} B flash / ${whole_ram} B RAM, does not fit ${chip_flash} / ${chip_ram}")
+  endif()
 endforeach()
 if(NOT "size_eskf" IN_LIST IMAGES)
   list(APPEND lines "eskf flash=n/a ram=n/a (no eskf tracker in the core yet)")
@@ -70,3 +104,7 @@ endif()
 foreach(l ${lines})
   message("${l}")
 endforeach()
+if(over)
+  string(REPLACE ";" "\n" over "${over}")
+  message(FATAL_ERROR "over budget:\n${over}")
+endif()
