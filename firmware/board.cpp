@@ -130,6 +130,12 @@ Line& Line::fixed(double v, int digits) {
 
 void Line::send() { write(finish()); }
 
+void Line::flush() {
+  buf_[n_] = 0;
+  write(buf_);
+  n_ = 0;
+}
+
 const char* Line::finish() {
   buf_[n_++] = '\n';
   buf_[n_] = 0;

@@ -36,6 +36,10 @@ class Line {
   Line& integer(int64_t v);
   Line& fixed(double v, int digits);
   void send();  ///< appends '\n' and writes over semihosting
+  /// Writes the text so far over semihosting without ending the line, and clears: a line
+  /// longer than the buffer goes out in parts.
+  void flush();
+  int size() const { return n_; }  ///< characters held
   const char* finish();  ///< appends '\n', returns the text (for another transport), clears
  private:
   char buf_[192];

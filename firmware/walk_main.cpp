@@ -1,6 +1,10 @@
 // The walk image: every sample of the embedded walk (generated at build time from the
 // simulator) is decoded and pushed through the tracker; the step events, the final pose and
 // the cost per sample go out over semihosting. tests/firmware compares them with the host.
+// Gait analysis runs beside the ESKF only: its poses are final when it gives them. The paper
+// method's swing poses are provisional until the swing ends (then corrected backwards); the
+// host holds them until then, the device would need a second copy of each swing's poses, so
+// strides measured beside it here would differ from the host's (walk_loop.hpp, WalkGait).
 #include <cstdint>
 
 #include "board.hpp"
@@ -21,6 +25,7 @@ footnav::core::PaperTracker paper;
 footnav::core::PaperTracker paper_adaptive(adaptive_settings());
 #if defined(FOOTNAV_FW_HAVE_ESKF)
 footnav::core::EskfTracker eskf;
+footnav::fw::WalkGait gait;
 #endif
 }  // namespace
 
@@ -33,7 +38,7 @@ int main() {
   run_walk("paper", paper, kWalk, kWalkSamples, kWalkConfig, ipt);
   run_walk("paper-adaptive", paper_adaptive, kWalk, kWalkSamples, kWalkConfig, ipt);
 #if defined(FOOTNAV_FW_HAVE_ESKF)
-  run_walk("eskf", eskf, kWalk, kWalkSamples, kWalkConfig, ipt);
+  run_walk("eskf", eskf, kWalk, kWalkSamples, kWalkConfig, ipt, &gait);
 #endif
   Line().text("stack_peak_bytes=").integer(stack_used_bytes()).send();
   Line().text("end").send();

@@ -7,16 +7,31 @@
 //   integration loses ~1e-7 m; over a 20 s walk that stays far below 1 mm unless a swing
 //   boundary moves by a sample, which shifts a step by at most v * dt ~ 1 cm;
 // - heading within 0.01 rad (float atan2 and the compass filter of Eq. 7-8).
+// The strides of the gait analysis beside the ESKF (core::GaitAnalyzer on its final poses),
+// every value of core::visit_stride, by the same reasoning (kStrideTolerance below): the same
+// strides in the same bouts, each event at the same sample +-1 (a threshold crossing), its
+// time within one period; the times between events within two periods; positions (length,
+// height, lift, excursion) as the steps' 1 cm + 0.1 % of the distance walked, twice (the
+// difference of two positions); the turn as two headings; a pitch at an event within 0.05 rad
+// (the foot turns at up to some 5 rad/s there: a sample's shift moves it by ~0.03 rad).
+// The host holds 1024 samples for the stride's searches, the device 256 (1.54 s at this
+// walk's 166.7 Hz): each swing of this walk, from terminal contact to the stride's end in the
+// stance after, fits the device's with a quarter of them to spare for the flat foot before it
+// (checked below), so both find the same events. A faster rate (the host's 400 Hz walks) would
+// not fit: its device results would differ by design, not by float.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "footnav/core/gait/gait_analyzer.hpp"
 #include "footnav/core/math/conventions.hpp"
 #include "footnav/core/paper/paper_tracker.hpp"
 #include "walk_loop.hpp"
@@ -33,8 +48,25 @@ struct StepLine {
   double t_end_s = 0, x = 0, y = 0, z = 0, heading = 0;
   int height_class = 0;
 };
+/// A stride's values in the order of core::visit_stride.
+using StrideLine = std::vector<double>;
+std::vector<std::string> stride_names() {
+  std::vector<std::string> names;
+  footnav::core::visit_stride(footnav::core::GaitStride{}, footnav::core::StrideParameters{},
+                              [&names](const char* n, double) { names.emplace_back(n); });
+  return names;
+}
+StrideLine stride_values(const footnav::core::MeasuredStride& m) {
+  StrideLine v;
+  footnav::core::visit_stride(m.events, m.parameters, [&v](const char*, double x) { v.push_back(x); });
+  return v;
+}
+
 struct WalkRun {
   std::vector<StepLine> steps;
+  std::vector<StrideLine> strides;
+  long stride_span = 0;  ///< samples from a stride's terminal contact to the sample it became final, at most
+  long gait_strides = -1, gait_instr_per_sample = -1, gait_instr_max = -1, gait_stopped = -1;
   double final_t = 0, final_x = 0, final_y = 0, final_z = 0, final_yaw = 0;
   int final_steps = -1;
   long instr_per_sample = -1, instr_max = -1;
@@ -44,13 +76,25 @@ void add_step(const footnav::core::StepEvent& e, WalkRun* r) {
   r->steps.push_back({int(e.index), e.t_end_s, e.p_end_w.x, e.p_end_w.y, e.p_end_w.z, e.heading_rad, e.height_class});
 }
 
+/// With `gait`, the gait analysis beside the tracker, as the image runs it beside the ESKF.
 template <class Tracker>
-WalkRun run_host(Tracker& tracker) {
+WalkRun run_host(Tracker& tracker, footnav::fw::WalkGait* gait = nullptr) {
   WalkRun r;
   // The firmware's own loop, on the host in double.
   const footnav::core::Pose last = footnav::fw::walk_loop(
-      tracker, kWalkSamples, [&](uint32_t i) { return tracker.push(footnav::fw::decode_record(kWalk[i], kWalkConfig)); },
-      [&r](const footnav::core::StepEvent& e) { add_step(e, &r); });
+      tracker, kWalkSamples, [](uint32_t i) { return footnav::fw::decode_record(kWalk[i], kWalkConfig); },
+      [&](const footnav::core::ImuSample& s) { return tracker.push(s); },
+      [&r](const footnav::core::StepEvent& e) { add_step(e, &r); },
+      [&](const footnav::core::ImuSample& s, const footnav::core::TrackerOutput& out) {
+        if (gait == nullptr || !gait->update(s, out)) return;
+        const footnav::core::GaitStride& e = gait->stride().events;
+        r.stride_span = std::max(r.stride_span, long(e.final_sample - e.tc_sample) + 1);
+        r.strides.push_back(stride_values(gait->stride()));
+      });
+  if (gait != nullptr) {
+    r.gait_strides = long(gait->analyzer().strides());
+    r.gait_stopped = gait->stopped() ? 1 : 0;
+  }
   r.final_t = last.t_s;
   r.final_x = last.p_w.x;
   r.final_y = last.p_w.y;
@@ -98,6 +142,22 @@ WalkRun parse(const std::string& text, const std::string& name) {
       StepLine s;
       ls >> s.index >> s.t_end_s >> s.x >> s.y >> s.z >> s.heading >> s.height_class;
       r.steps.push_back(s);
+    } else if (kind == "stride") {
+      StrideLine v;
+      std::string tok;
+      while (ls >> tok) v.push_back(tok == "nan" ? std::numeric_limits<double>::quiet_NaN() : std::stod(tok));
+      r.strides.push_back(v);
+    } else if (kind == "gait") {
+      std::string n, tok;
+      ls >> n;
+      while (ls >> tok) {
+        const std::string key = tok.substr(0, tok.find('='));
+        const long v = std::stol(tok.substr(tok.find('=') + 1));
+        if (key == "strides") r.gait_strides = v;
+        if (key == "instr_per_sample") r.gait_instr_per_sample = v;
+        if (key == "instr_max") r.gait_instr_max = v;
+        if (key == "stopped") r.gait_stopped = v;
+      }
     } else if (kind == "final") {
       ls >> r.final_t >> r.final_x >> r.final_y >> r.final_z >> r.final_yaw >> r.final_steps;
     } else if (kind == "cost") {
@@ -109,6 +169,65 @@ WalkRun parse(const std::string& text, const std::string& name) {
     }
   }
   return r;
+}
+
+/// The tolerance of each stride value, float on the device against double (see the top).
+/// `walked_m`: the distance walked up to the stride.
+double stride_tolerance(const std::string& name, double walked_m) {
+  const double period_s = 0.006 + 1e-6;
+  const double position_m = 2 * (0.01 + 0.001 * walked_m);
+  static const std::map<std::string, double> fixed = {
+      {"stride", 0}, {"bout", 0}, {"ms_sample", 1}, {"tc_sample", 1}, {"ic_sample", 1},
+      {"t_ms_s", period_s}, {"t_tc_s", period_s}, {"t_ic_s", period_s},
+      {"stride_time_s", 2 * period_s}, {"stance_time_s", 2 * period_s}, {"swing_time_s", 2 * period_s},
+      // two periods of a stride of ~1 s
+      {"stance_share", 0.015}, {"swing_share", 0.015}, {"cadence_steps_per_min", 2.0},
+      {"turning_angle_rad", 0.02}, {"pitch_ic_rad", 0.05}, {"pitch_tc_rad", 0.05}};
+  if (const auto it = fixed.find(name); it != fixed.end()) return it->second;
+  if (name == "gait_speed_mps") return position_m + 0.02;  // m over ~1 s, and the time's share
+  return position_m;  // stride length, height change, lift, lateral excursion
+}
+
+/// Every stride value of the device against the host's, NaN (no stride before in the bout) on both.
+void compare_strides(const WalkRun& host, const WalkRun& fw) {
+  const std::vector<std::string> names = stride_names();
+  ASSERT_GT(host.strides.size(), 5u) << "the embedded walk should have strides";
+  EXPECT_EQ(host.gait_stopped, 0) << "every pose of the tracker is final at once";
+  // The swing and the stance after it up to the stride's end, with at least a quarter of the
+  // device's held samples (64, 0.38 s) left for the stance before the swing (the foot flat).
+  EXPECT_LE(host.stride_span, 256 - 64) << "each stride fits the device's held samples (FOOTNAV_GAIT_HELD_SAMPLES)";
+  EXPECT_EQ(fw.gait_stopped, 0);
+  EXPECT_EQ(fw.gait_strides, host.gait_strides);
+  ASSERT_EQ(fw.strides.size(), host.strides.size()) << "stride count, float vs double";
+  double walked_m = 0, max_diff_m = 0, max_diff_s = 0;
+  size_t length = 0;
+  for (size_t k = 0; k < names.size(); ++k)
+    if (names[k] == "stride_length_m") length = k;
+  for (size_t i = 0; i < host.strides.size(); ++i) {
+    const StrideLine& h = host.strides[i];
+    const StrideLine& f = fw.strides[i];
+    ASSERT_EQ(h.size(), names.size());
+    ASSERT_EQ(f.size(), names.size()) << "stride line " << i << " has every value";
+    walked_m += std::isnan(h[length]) ? 0.0 : h[length];
+    for (size_t k = 0; k < names.size(); ++k) {
+      const std::string& n = names[k];
+      if (std::isnan(h[k]) || std::isnan(f[k])) {
+        EXPECT_EQ(std::isnan(h[k]), std::isnan(f[k])) << "stride " << i + 1 << " " << n;
+        continue;
+      }
+      const double d = n == "turning_angle_rad" ? double(footnav::core::wrap_angle(footnav::core::real(f[k] - h[k])))
+                                                : f[k] - h[k];
+      EXPECT_NEAR(d, 0, stride_tolerance(n, walked_m)) << "stride " << i + 1 << " " << n << ": device " << f[k]
+                                                       << ", host " << h[k];
+      if (n.ends_with("_m")) max_diff_m = std::max(max_diff_m, std::abs(d));
+      if (n.ends_with("_s") && n.rfind("t_", 0) != 0) max_diff_s = std::max(max_diff_s, std::abs(d));
+    }
+  }
+  EXPECT_GT(fw.gait_instr_per_sample, 0) << "the image reports the gait analysis' cost";
+  std::printf("gait: %zu strides (%ld samples from terminal contact to final at most), lengths and heights "
+              "differ by %.2e m at most, times by %.2e s; %ld instructions per sample (max %ld)\n",
+              host.strides.size(), host.stride_span, max_diff_m, max_diff_s, fw.gait_instr_per_sample,
+              fw.gait_instr_max);
 }
 
 void compare(const WalkRun& host, const WalkRun& fw, const char* name) {
@@ -176,8 +295,11 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
   compare(run_host(paper_adaptive), parse(text, "paper-adaptive"), "paper-adaptive");
 #if defined(FOOTNAV_FW_HAVE_ESKF)
   footnav::core::EskfTracker eskf;
-  const WalkRun host_eskf = run_host(eskf);
-  compare(host_eskf, parse(text, "eskf"), "eskf");
+  footnav::fw::WalkGait gait;  // beside the ESKF only, as the image runs it (walk_main.cpp)
+  const WalkRun host_eskf = run_host(eskf, &gait);
+  const WalkRun fw_eskf = parse(text, "eskf");
+  compare(host_eskf, fw_eskf, "eskf");
+  compare_strides(host_eskf, fw_eskf);
 #endif
 #endif
 }

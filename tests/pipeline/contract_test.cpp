@@ -1,11 +1,15 @@
 // One contract, one answer: for every registered method, the batch call, the stream (what
 // `footnav track` and `footnav stream` run) and the firmware's loop built for the host (push,
-// then finish at the end of the input) give the same steps, on a simulated walk and a real one.
+// then finish at the end of the input) give the same steps, on a simulated walk and a real one;
+// and, for every method whose poses are final at once (the ESKF's), the gait analysis beside the
+// firmware's loop gives the pipeline's strides (the walk image runs it beside the ESKF).
 // The float build of that loop on the Cortex-M3 is held to the host's in tests/firmware.
 // Python's batch and streaming calls are held to the same in python/tests/test_stream.py.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "footnav/io/read_recording.hpp"
@@ -27,13 +31,74 @@ class StepSink : public TrackSink {
   void step(const core::StepEvent& s) override { steps.push_back(s); }
 };
 
+class StrideSink : public TrackSink {
+ public:
+  std::vector<core::MeasuredStride> strides;
+  void pose(uint64_t, const core::Pose&) override {}
+  void step(const core::StepEvent&) override {}
+  void stride(const core::MeasuredStride& s) override { strides.push_back(s); }
+};
+
 /// The firmware's own loop (firmware/walk_loop.hpp), built for the host: the core tracker alone.
-std::vector<core::StepEvent> core_loop(const MethodInfo& m, const std::vector<core::ImuSample>& samples) {
+/// With `gait`, the gait analysis beside it (fw::WalkGait), its strides in `strides`.
+std::vector<core::StepEvent> core_loop(const MethodInfo& m, const std::vector<core::ImuSample>& samples,
+                                       fw::WalkGait* gait = nullptr,
+                                       std::vector<core::MeasuredStride>* strides = nullptr) {
   const auto tracker = m.make(TrackOptions{});
   std::vector<core::StepEvent> steps;
-  fw::walk_loop(*tracker, uint32_t(samples.size()), [&](uint32_t i) { return tracker->push(samples[i]); },
-                [&steps](const core::StepEvent& e) { steps.push_back(e); });
+  fw::walk_loop(
+      *tracker, uint32_t(samples.size()), [&](uint32_t i) { return samples[i]; },
+      [&](const core::ImuSample& s) { return tracker->push(s); },
+      [&steps](const core::StepEvent& e) { steps.push_back(e); },
+      [&](const core::ImuSample& s, const core::TrackerOutput& out) {
+        if (gait != nullptr && gait->update(s, out)) strides->push_back(gait->stride());
+      });
   return steps;
+}
+
+void expect_same_strides(const std::vector<core::MeasuredStride>& a, const std::vector<core::MeasuredStride>& b,
+                         const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (size_t k = 0; k < a.size(); ++k) {
+    std::vector<double> va, vb;
+    std::vector<std::string> names;
+    core::visit_stride(a[k].events, a[k].parameters, [&](const char* n, double v) {
+      names.emplace_back(n);
+      va.push_back(v);
+    });
+    core::visit_stride(b[k].events, b[k].parameters, [&](const char*, double v) { vb.push_back(v); });
+    ASSERT_EQ(va.size(), vb.size());
+    for (size_t i = 0; i < va.size(); ++i) {
+      if (std::isnan(va[i]) || std::isnan(vb[i])) {
+        EXPECT_EQ(std::isnan(va[i]), std::isnan(vb[i])) << what << " stride " << k << " " << names[i];
+        continue;
+      }
+      EXPECT_NEAR(va[i], vb[i], 1e-9) << what << " stride " << k << " " << names[i];
+    }
+  }
+}
+
+/// The gait analysis beside the firmware's loop against the pipeline's (batch and stream), for a
+/// method whose poses are final at once; true when it compared (false: the method's poses wait
+/// for a correction, and the loop's analysis stopped at the first of them, as it must).
+bool check_gait(const MethodInfo& m, const std::vector<core::ImuSample>& samples, const std::string& what) {
+  fw::WalkGait gait;
+  std::vector<core::MeasuredStride> loop;
+  core_loop(m, samples, &gait, &loop);
+  if (gait.stopped()) return false;
+  TrackOptions options;
+  options.method = std::string(m.name);
+  options.gait = true;
+  const TrackResult batch = track(samples, options);
+  EXPECT_TRUE(batch.error.empty()) << what << ": " << batch.error;
+  EXPECT_GE(batch.strides.size(), 3u) << what;
+  expect_same_strides(batch.strides, loop, what + " (batch vs core loop strides)");
+  StrideSink sink;
+  StreamTracker stream(options, &sink);
+  for (const core::ImuSample& s : samples) stream.push(s);
+  stream.finish();
+  expect_same_strides(sink.strides, loop, what + " (stream vs core loop strides)");
+  return true;
 }
 
 void expect_same_steps(const std::vector<core::StepEvent>& a, const std::vector<core::StepEvent>& b,
@@ -53,6 +118,7 @@ void expect_same_steps(const std::vector<core::StepEvent>& a, const std::vector<
 
 void check_every_method(const std::vector<core::ImuSample>& samples, const std::string& name) {
   ASSERT_FALSE(samples.empty()) << name;
+  bool eskf_gait = false;
   for (const MethodInfo& m : methods()) {
     const std::string what = name + " / " + std::string(m.name);
     TrackOptions options;
@@ -81,7 +147,10 @@ void check_every_method(const std::vector<core::ImuSample>& samples, const std::
       ASSERT_LT(e.p_end_sample, batch.poses.size()) << what;
       for (int i = 0; i < 3; ++i) EXPECT_NEAR(batch.poses[e.p_end_sample].p_w[i], e.p_end_w[i], 1e-9) << what;
     }
+    const bool compared = check_gait(m, samples, what);
+    if (m.name == std::string_view("eskf")) eskf_gait = compared;
   }
+  EXPECT_TRUE(eskf_gait) << name << ": the ESKF's poses are final at once, its strides compared";
 }
 
 TEST(TrackerContract, EveryMethodGivesTheSameStepsEverywhereOnASimulatedWalk) {
