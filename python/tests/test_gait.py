@@ -53,7 +53,10 @@ def assert_matches_cli(g, header, rows, doc):
             # An empty field is a value the stride does not have: NaN here.
             assert list(np.isnan(v)) == [p == "" for p in printed], name
             cli = np.array([float(p) for p in printed if p != ""])
-            assert np.all(np.abs(v[~np.isnan(v)] - cli) <= 0.5e-6 + 1e-9), name
+            # Printed to 6 decimals; a time on a Unix clock (1.27e9 s, OpenShoe) also carries the
+            # rounding of its own double, a few spacings of 2.4e-7 s.
+            got = v[~np.isnan(v)]
+            assert np.all(np.abs(got - cli) <= 0.5e-6 + 4 * np.spacing(np.abs(got))), name
     # The summaries come from the JSON writer of `footnav gait --json`: equal to the last bit.
     assert g["bouts"] == doc["bouts"]
     assert g["walk"] == doc["walk"]
