@@ -7,7 +7,6 @@
 
 #include "footnav/io/strides_csv.hpp"
 #include "footnav/pipeline/gait_summary.hpp"
-#include "footnav/pipeline/swing_correction.hpp"
 
 namespace footnav::python {
 
@@ -77,41 +76,17 @@ void GaitStream::analyse(const core::ImuSample& sample, const core::Pose& pose,
 
 void GaitStream::take(const core::ImuSample& sample, const core::TrackerOutput& out,
                       std::vector<core::MeasuredStride>* ended) {
-  if (out.pose_final && pending_.empty()) {  // nothing waits (every ESKF pose)
-    ++pending_first_;
-    analyse(sample, out.pose, ended);
-    return;
-  }
-  pending_.push_back({sample, out.pose, out.dt_s, out.pose_final});
-  if (out.swing_ended) {
-    pipeline::apply_swing_correction(out.swing, [this](uint64_t i, core::Pose** pose, core::real* dt_s) {
-      if (i < pending_first_ || i >= pending_first_ + pending_.size()) return false;
-      Pending& e = pending_[size_t(i - pending_first_)];
-      e.final = true;
-      *pose = &e.pose;
-      *dt_s = e.dt_s;
-      return true;
-    });
-  }
-  while (!pending_.empty() && pending_.front().final) {
-    analyse(pending_.front().sample, pending_.front().pose, ended);
-    pending_.pop_front();
-    ++pending_first_;
-  }
+  pending_.push(out, sample);
+  pending_.pop_final([this, ended](uint64_t, const core::Pose& pose, const core::ImuSample& s) { analyse(s, pose, ended); });
 }
 
 void GaitStream::finish(std::vector<core::MeasuredStride>* ended) {
-  while (!pending_.empty()) {
-    analyse(pending_.front().sample, pending_.front().pose, ended);
-    pending_.pop_front();
-    ++pending_first_;
-  }
+  pending_.pop_all([this, ended](uint64_t, const core::Pose& pose, const core::ImuSample& s) { analyse(s, pose, ended); });
 }
 
 void GaitStream::reset() {
   analyzer_.reset();
   pending_.clear();
-  pending_first_ = 0;
 }
 
 }  // namespace footnav::python

@@ -5,11 +5,11 @@
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 #include "footnav/core/gait/gait_analyzer.hpp"
 #include "footnav/core/tracker/tracker_output.hpp"
+#include "footnav/pipeline/pending_poses.hpp"
 
 namespace footnav::python {
 
@@ -40,17 +40,10 @@ class GaitStream {
   void reset();
 
  private:
-  struct Pending {
-    core::ImuSample sample;
-    core::Pose pose;
-    core::real dt_s;
-    bool final;
-  };
   void analyse(const core::ImuSample& sample, const core::Pose& pose, std::vector<core::MeasuredStride>* ended);
 
   core::GaitAnalyzer analyzer_;
-  std::deque<Pending> pending_;
-  uint64_t pending_first_ = 0;  ///< input index of pending_.front()
+  pipeline::PendingPoses<core::ImuSample> pending_;
 };
 
 }  // namespace footnav::python

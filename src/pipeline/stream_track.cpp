@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "footnav/pipeline/rts_smoother.hpp"
+#include "footnav/pipeline/pending_poses.hpp"
 #include "footnav/pipeline/swing_correction.hpp"
 
 namespace footnav::pipeline {
@@ -78,13 +79,8 @@ struct StreamTracker::Impl {
   std::unique_ptr<MethodTracker> tracker;
 
   // Provisional poses (a swing of the paper's chain) wait for their correction.
-  struct Pending {
-    core::Pose pose;
-    core::real dt_s;
-    bool final;
-  };
-  std::deque<Pending> pending;
-  uint64_t pending_first = 0;  ///< input index of pending.front()
+  struct Nothing {};
+  PendingPoses<Nothing> pending;
 
   // Smoothing (offline): every pose and step is held until the end.
   bool smooth = false;
@@ -128,27 +124,9 @@ struct StreamTracker::Impl {
       if (out.step_ended) smooth_steps.push_back(out.step);
       return;
     }
-    if (out.pose_final && pending.empty()) {  // nothing waits: out at once (every ESKF pose)
-      if (out.step_ended) emit_step(out.step);
-      emit_pose(pending_first++, out.pose);
-      return;
-    }
-    pending.push_back({out.pose, out.dt_s, out.pose_final});
-    if (out.swing_ended) {
-      apply_swing_correction(out.swing, [this](uint64_t i, core::Pose** pose, core::real* dt_s) {
-        if (i < pending_first || i >= pending_first + pending.size()) return false;
-        Pending& e = pending[size_t(i - pending_first)];
-        e.final = true;
-        *pose = &e.pose;
-        *dt_s = e.dt_s;
-        return true;
-      });
-    }
+    pending.push(out, Nothing{});
     if (out.step_ended) emit_step(out.step);
-    while (!pending.empty() && pending.front().final) {
-      emit_pose(pending_first++, pending.front().pose);
-      pending.pop_front();
-    }
+    pending.pop_final([this](uint64_t i, const core::Pose& p, const Nothing&) { emit_pose(i, p); });
   }
 
   void finish_smoothing() {
@@ -217,10 +195,7 @@ void StreamTracker::finish() {
   } else {
     if (last.step_ended) m.emit_step(last.step);
     // A swing that never ended keeps its provisional poses.
-    while (!m.pending.empty()) {
-      m.emit_pose(m.pending_first++, m.pending.front().pose);
-      m.pending.pop_front();
-    }
+    m.pending.pop_all([&m](uint64_t i, const core::Pose& p, const Impl::Nothing&) { m.emit_pose(i, p); });
   }
   m.final_summary = m.summary.finish();
   add_tracker_figures(*m.tracker, m.options.method, m.smooth, &m.final_summary);
