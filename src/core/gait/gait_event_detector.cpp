@@ -166,22 +166,20 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
   uint32_t push = oldest;
   for (uint32_t age = oldest; age-- > peak + 1;)
     if (rate(age) < rate(push)) push = age;
+  // The toe leaves while the heel-up rotation lasts: up to the rate's upward zero crossing.
+  uint32_t reversal = push;
+  while (reversal > peak + 1 && rate(reversal) < 0) --reversal;
   uint32_t tc = push;
-  for (uint32_t age = push; age-- > peak + 1;)
+  for (uint32_t age = push; age-- > reversal;)
     if (held(age).accel_norm > held(tc).accel_norm) tc = age;
   pending_.t_tc_s = held(tc).t_s;
   pending_.tc_sample = sample_of(held(tc));
-  // Initial contact: the first downward crossing after the peak. In a step the flag held
-  // long enough for a swing, a crossing right after toe off is the rate wavering in a turn: the
-  // contact is searched a shortest swing after it.
+  // Initial contact: the first downward crossing after the peak.
   uint32_t ic = last;
-  const double min_swing_s = double(settings_.min_swing_s);
-  const bool a_step = t_stance_flag_s_ - t_swing_flag_s_ >= 2 * min_swing_s;
-  const double earliest_ic_s = a_step ? pending_.t_tc_s + min_swing_s : pending_.t_tc_s;
   for (uint32_t age = peak; age-- > 0;) {
     const real r0 = rate(age + 1);
     const real r1 = rate(age);
-    if (r0 >= 0 && r1 < 0 && held(age).t_s >= earliest_ic_s) {
+    if (r0 >= 0 && r1 < 0) {
       const Held& before = held(age + 1);
       const Held& h = held(age);
       const double f = double(r0 / (r0 - r1));

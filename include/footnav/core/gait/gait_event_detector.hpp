@@ -13,9 +13,10 @@
 //   needed.
 // - Terminal contact: the peak of the acceleration norm between the push-off's rate extreme (the
 //   most negative sagittal rate before the swing's peak: the foot pitching about the toe) and the
-//   swing's rate peak. The toe's last push is the largest specific force of that interval; the
-//   rate minimum alone comes tens of ms early on the Xsens annotations, the rate's zero crossing
-//   tens of ms late.
+//   end of that heel-up rotation (the rate's upward zero crossing). The toe's last push is the
+//   largest specific force of that interval; the rate minimum alone comes tens of ms early on
+//   the Xsens annotations, the zero crossing tens of ms late. Further on, the swing's own
+//   deceleration can be larger than the push.
 // - Initial contact: the first downward zero crossing of the sagittal rate after the swing's
 //   peak, linearly interpolated: the swing's rotation stops when the heel lands (the end of the
 //   swing rotation as heel strike, cf. Salarian et al. 2004, IEEE TBME 51(8):1434; Mariani et al.
