@@ -14,19 +14,18 @@ BoutSummary summarize(uint32_t bout, const std::vector<const core::MeasuredStrid
   if (strides.empty()) return b;
   b.t_start_s = strides.front()->events.t_ms_s;
   b.t_end_s = strides.back()->events.t_ic_s;
-  std::vector<std::vector<double>> values;
+  // Which of visit_stride's fields is which parameter's column, named once.
+  std::vector<int> column;
   core::visit_stride(strides.front()->events, strides.front()->parameters, [&](const char* name, double) {
-    if (is_stride_parameter(name)) {
-      b.parameters.push_back({name});
-      values.emplace_back();
-    }
+    column.push_back(is_stride_parameter(name) ? int(b.parameters.size()) : -1);
+    if (column.back() >= 0) b.parameters.push_back({name});
   });
+  std::vector<std::vector<double>> values(b.parameters.size());
   for (const core::MeasuredStride* s : strides) {
-    size_t k = 0;
-    core::visit_stride(s->events, s->parameters, [&](const char* name, double v) {
-      if (!is_stride_parameter(name)) return;
-      if (std::isfinite(v)) values[k].push_back(v);
-      ++k;
+    size_t field = 0;
+    core::visit_stride(s->events, s->parameters, [&](const char*, double v) {
+      const int k = column[field++];
+      if (k >= 0 && std::isfinite(v)) values[size_t(k)].push_back(v);
     });
   }
   for (size_t k = 0; k < values.size(); ++k) {

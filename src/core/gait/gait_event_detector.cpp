@@ -32,7 +32,7 @@ void GaitEventDetector::start_stance_at(const ImuSample& s, uint64_t index, cons
   quiet_sample_ = index;
   up_b_ = s.accel_b.normalized();
   p_quiet_w_ = pose.p_w;
-  heading_quiet_rad_ = pose.q_b_to_w.yaw();
+  q_quiet_b_to_w_ = pose.q_b_to_w;
 }
 
 bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
@@ -76,7 +76,7 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
       pending_.t_ms_s = t_quiet_s_;
       pending_.ms_sample = quiet_sample_;
       pending_.p_start_w = p_quiet_w_;
-      pending_.heading_start_rad = heading_quiet_rad_;
+      pending_.heading_start_rad = q_quiet_b_to_w_.yaw();  // one atan2 a stride, not one a stiller sample
       max_z_m_ = pose.p_w.z;
       [[fallthrough]];
     case Phase::kSwing:

@@ -129,7 +129,7 @@ class GaitEventDetector {
   uint64_t quiet_sample_ = 0;
   Vec3 up_b_{0, 0, 1};        ///< the vertical in the body frame at mid-stance
   Vec3 p_quiet_w_;            ///< the pose at the quiet sample
-  real heading_quiet_rad_ = 0;
+  Quat q_quiet_b_to_w_;       ///< the attitude at the quiet sample
   real max_z_m_ = 0;          ///< highest position of the swing so far
   real swing_m_[6] = {};      ///< sum of g g^T over the swing (xx, xy, xz, yy, yz, zz)
   GaitStride pending_;
