@@ -10,6 +10,7 @@ add_executable(footnav
   cmd_stream.cpp
   cmd_track.cpp
   json_output.cpp
+  pair_outputs.cpp
   reader_options.cpp
   serial_port.cpp
   stream_decoder.cpp

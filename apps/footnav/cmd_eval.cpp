@@ -39,6 +39,7 @@ struct EvalArgs {
   std::string json;
   std::string html;
   unsigned jobs = 0;
+  bool pairs = false;  ///< each recording with a partner tracked with it (two feet)
 };
 
 bool write_atomic(const std::string& path, const std::string& text) {
@@ -139,9 +140,12 @@ std::optional<pipeline::TrackOptions> options_of(const std::string& method, cons
 }
 
 eval::ManifestResults run_with(const eval::Manifest& manifest, const pipeline::TrackOptions& options,
-                               unsigned jobs, const std::function<void()>& done = {}) {
+                               unsigned jobs, bool pairs, const std::function<void()>& done = {}) {
+  pipeline::PairOptions pair;
+  pair.track = options;
   return eval::run_manifest_with(manifest, options.method, jobs, [&](const eval::RecordingEntry& e) {
-    eval::RecordingResult res = eval::evaluate_recording(e, options);
+    eval::RecordingResult res = pairs ? eval::evaluate_recording_paired(manifest, e, pair)
+                                      : eval::evaluate_recording(e, options);
     if (done) done();
     return res;
   });
@@ -153,7 +157,7 @@ int run_comparison(const EvalArgs& a, const eval::Manifest& manifest) {
   for (const std::string& method : a.compare) {
     const auto options = options_of(method, a);
     if (!options) return 2;
-    runs.push_back(run_with(manifest, *options, a.jobs));
+    runs.push_back(run_with(manifest, *options, a.jobs, a.pairs));
     ok = ok && runs.back().all_ok();
   }
   fmt::print("{}", format_comparison(runs));
@@ -182,9 +186,9 @@ int run_manifest(const EvalArgs& args) {
   const auto options = options_of(a.method, a);
   if (!options) return 2;
   if (a.html.empty()) {
-    r = run_with(m.value, *options, a.jobs, [&] { bar.advance(); });
-  } else if (!a.sets.empty()) {
-    print_error("eval: --set does not combine with --html yet");
+    r = run_with(m.value, *options, a.jobs, a.pairs, [&] { bar.advance(); });
+  } else if (!a.sets.empty() || a.pairs) {
+    print_error(std::string("eval: ") + (a.pairs ? "--pairs" : "--set") + " does not combine with --html yet");
     return 2;
   } else {
     // Each recording's report goes to OUT_reports/<id>.html, linked from the page.
@@ -226,6 +230,9 @@ void add_eval(CLI::App& app, int* status) {
   sub->add_option("--html", args->html,
                   "With --manifest: an HTML page (table, a top view per recording, links to "
                   "each recording's report, written to <page>_reports/)");
+  sub->add_flag("--pairs", args->pairs,
+                "With --manifest: every recording with a `partner` (the other foot) tracked with it, its "
+                "metrics its foot's in the fused solution");
   sub->add_option("--jobs", args->jobs, "Recordings in parallel (0: one per core)")
       ->capture_default_str();
   sub->callback([args, status] {

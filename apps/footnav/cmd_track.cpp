@@ -16,6 +16,7 @@
 #include "footnav/io/utc_time.hpp"
 #include "footnav/report/plots.hpp"
 #include "json_output.hpp"
+#include "pair_outputs.hpp"
 #include "reader_options.hpp"
 
 namespace footnav::app {
@@ -41,6 +42,12 @@ struct TrackArgs {
   bool list_settings = false;
   std::vector<std::string> sets;  ///< --set NAME=VALUE
   io::ReadOptions read;
+  std::string left_path, right_path;  ///< two feet of one walker
+  bool no_fuse = false;
+  double leg_length_m = 0;
+  double reach_m = 0;
+  double initial_separation_m = core::PairFrameSettings{}.initial_separation_m;
+  double right_clock_offset_s = 0;
 };
 
 /// Writes what the tracker emits straight into the output files as it comes; keeps the whole
@@ -205,12 +212,99 @@ int run_track(const TrackArgs& a) {
   return 0;
 }
 
+/// Both feet: each recording read whole, tracked together, written all or nothing.
+int run_track_pair(const TrackArgs& a) {
+  pipeline::PairOptions options;
+  if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options.track)) return 1;
+  if (!apply_settings(a.sets, &options.track)) return 2;
+  options.track.smooth = a.smooth;
+  options.fuse = !a.no_fuse;
+  options.separation.leg_length_m = core::real(a.leg_length_m);
+  options.separation.reach_m = core::real(a.reach_m);
+  options.frame.initial_separation_m = core::real(a.initial_separation_m);
+  options.right_clock_offset_s = a.right_clock_offset_s;
+  // A file with both feet (gaitmap) gives each foot its own sensor unless --sensor says.
+  io::ReadOptions read_left = a.read, read_right = a.read;
+  if (a.read.sensor.empty()) {
+    read_left.sensor = "left_sensor";
+    read_right.sensor = "right_sensor";
+  }
+  auto left = io::read_recording(a.left_path, read_left);
+  if (!left.ok()) {
+    print_error(left.error().to_string());
+    return 1;
+  }
+  auto right = io::read_recording(a.right_path, read_right);
+  if (!right.ok()) {
+    print_error(right.error().to_string());
+    return 1;
+  }
+  const pipeline::PairResult r = pipeline::track_pair(left.value().samples, right.value().samples, options);
+  if (!r.error.empty()) {
+    print_error(r.error);
+    return 1;
+  }
+  if (!a.trajectory_path.empty()) {
+    if (auto st = write_pair_trajectory_csv(a.trajectory_path, r); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
+  if (!a.steps_path.empty()) {
+    if (auto st = write_pair_steps_csv(a.steps_path, r); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
+  const nlohmann::json summary = pair_summary_json(r);
+  if (!a.summary_path.empty()) {
+    nlohmann::json doc = summary;
+    doc["input"]["left"] = a.left_path;
+    doc["input"]["right"] = a.right_path;
+    if (auto st = write_json_file(a.summary_path, doc); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
+  if (!a.quiet) {
+    for (const auto* foot : {&r.left, &r.right}) {
+      const pipeline::Summary& s = foot->summary;
+      fmt::print("{}: {} samples, {:.1f} s, steps {}, distance {:.2f} m, final [{:.3f}, {:.3f}, {:.3f}] m\n",
+                 foot == &r.left ? "left" : "right", s.samples, s.duration_s, s.steps, s.distance_2d_m,
+                 s.final_position_m[0], s.final_position_m[1], s.final_position_m[2]);
+    }
+    const nlohmann::json& p = summary["pair"];
+    if (!r.frame_ready) fmt::print("pair: the feet's common frame was not found (too few steps): tracked apart\n");
+    fmt::print("pair: reach {:.2f} m, {} constraint updates, max separation {:.2f} m\n", r.separation.reach_m,
+               r.separation.updates, p["max_separation_m"].get<double>());
+    auto mean = [&p](const char* k) { return p[k].contains("mean") ? p[k]["mean"].get<double>() : NAN; };
+    fmt::print("steps {}: step length {:.3f} m, stride width {:.3f} m, double support {:.3f} s (means)\n",
+               r.steps.size(), mean("step_length_m"), mean("stride_width_m"), mean("double_support_s"));
+  }
+  return 0;
+}
+
 }  // namespace
 
 void add_track(CLI::App& app, int* status) {
   auto args = std::make_shared<TrackArgs>();
   CLI::App* cmd = app.add_subcommand("track", "Track a recording: trajectory, steps and summary");
   CLI::Option* recording = cmd->add_option("recording", args->input, "Recording file");
+  CLI::Option* left = cmd->add_option("--left", args->left_path,
+                                      "Two feet: the left foot's recording (with --right; -o, --steps and --summary "
+                                      "then hold both feet, the body and the steps between the feet)")
+                          ->excludes(recording);
+  CLI::Option* right = cmd->add_option("--right", args->right_path, "Two feet: the right foot's recording")->excludes(recording);
+  left->needs(right);
+  right->needs(left);
+  cmd->add_flag("--no-fuse", args->no_fuse, "Two feet: track each foot alone (only put into one frame)");
+  cmd->add_option("--leg-length", args->leg_length_m, "Two feet: the walker's leg length, m (the reach is 1.2 x it; "
+                                                      "default: the reach is learned from the first steps)");
+  cmd->add_option("--reach", args->reach_m, "Two feet: the largest sensor-to-sensor distance, m (overrides --leg-length)");
+  cmd->add_option("--initial-separation", args->initial_separation_m,
+                  "Two feet: the sensors' distance at the start, m, left of right (default 0.2)");
+  cmd->add_option("--right-clock-offset", args->right_clock_offset_s,
+                  "Two feet: seconds added to the right recording's times to put them on the left's clock");
   cmd->add_option("-o,--output", args->trajectory_path,
                   "Trajectory CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step");
   cmd->add_option("--steps", args->steps_path, "Steps CSV: one row per detected step");
@@ -247,6 +341,10 @@ void add_track(CLI::App& app, int* status) {
       o.method = args->method;
       for (const auto& [name, value] : pipeline::settings_text(o)) fmt::print("{}={}\n", name, value);
       *status = 0;
+      return;
+    }
+    if (!args->left_path.empty()) {
+      *status = run_track_pair(*args);
       return;
     }
     if (args->input.empty()) {

@@ -32,6 +32,9 @@ add_library(footnav_core
   eskf/rolling_pivot.cpp
   eskf/mag_heading.cpp
   eskf/dominant_directions.cpp
+  # two feet
+  pair/pair_frame.cpp
+  pair/separation_constraint.cpp
 )
 add_library(footnav::core ALIAS footnav_core)
 set_target_properties(footnav_core PROPERTIES EXPORT_NAME core OUTPUT_NAME footnav_core)

@@ -153,9 +153,12 @@ Result<Manifest> parse_manifest(std::string_view text, const std::string& file_n
     std::string path;
     if (!c.string_field("id", &e.id, true, &error) || !c.string_field("path", &path, true, &error) ||
         !c.string_field("format", &e.format, true, &error) ||
-        !c.string_field("sensor", &e.sensor, false, &error)) {
+        !c.string_field("sensor", &e.sensor, false, &error) || !c.string_field("foot", &e.foot, false, &error) ||
+        !c.string_field("partner", &e.partner, false, &error)) {
       return R::failure(error);
     }
+    if (!e.foot.empty() && e.foot != "left" && e.foot != "right")
+      return R::failure(where + ": `foot` `" + e.foot + "`, expected `left` or `right`");
     for (const RecordingEntry& prev : m.recordings) {
       if (prev.id == e.id) return R::failure(where + ": duplicate `id` `" + e.id + "`");
     }
@@ -192,7 +195,23 @@ Result<Manifest> parse_manifest(std::string_view text, const std::string& file_n
     }
     m.recordings.push_back(std::move(e));
   }
+  // A partner names another recording of the other foot, which names this one back.
+  for (const RecordingEntry& e : m.recordings) {
+    if (e.partner.empty()) continue;
+    const RecordingEntry* p = find_recording(m, e.partner);
+    const std::string where = file_name + ": recording `" + e.id + "`";
+    if (p == nullptr) return R::failure(where + ": `partner` `" + e.partner + "` is no recording of the manifest");
+    if (e.foot.empty() || p->foot.empty() || e.foot == p->foot)
+      return R::failure(where + ": a partner needs `foot` on both, one `left` and one `right`");
+    if (p->partner != e.id) return R::failure(where + ": its partner `" + p->id + "` does not name it back");
+  }
   return R::success(std::move(m));
+}
+
+const RecordingEntry* find_recording(const Manifest& manifest, const std::string& id) {
+  for (const RecordingEntry& r : manifest.recordings)
+    if (r.id == id) return &r;
+  return nullptr;
 }
 
 Result<Manifest> read_manifest(const std::filesystem::path& path) {

@@ -41,6 +41,46 @@ RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeli
   return result_of_tracked(recording, samples, pipeline::track(samples, options));
 }
 
+namespace {
+
+io::Result<io::Recording> read_entry(const RecordingEntry& recording) {
+  io::ReadOptions read;
+  read.format = recording.format;
+  read.sensor = recording.sensor;
+  return io::read_recording(recording.path.string(), read);
+}
+
+}  // namespace
+
+RecordingResult evaluate_recording_paired(const Manifest& manifest, const RecordingEntry& recording,
+                                          const pipeline::PairOptions& options) {
+  const RecordingEntry* partner = recording.partner.empty() ? nullptr : find_recording(manifest, recording.partner);
+  if (partner == nullptr) return evaluate_recording(recording, options.track);
+  RecordingResult out;
+  out.id = recording.id;
+  io::Result<io::Recording> self = read_entry(recording);
+  io::Result<io::Recording> other = read_entry(*partner);
+  for (const auto* r : {&self, &other}) {
+    if (!*r) {
+      out.error = r->error().to_string();
+      return out;
+    }
+    if (r->value().samples.empty()) {
+      out.error = (r == &self ? recording : *partner).path.string() + ": no samples";
+      return out;
+    }
+  }
+  const bool left = recording.foot == "left";
+  const std::vector<core::ImuSample>& l = left ? self.value().samples : other.value().samples;
+  const std::vector<core::ImuSample>& r = left ? other.value().samples : self.value().samples;
+  pipeline::PairResult pair = pipeline::track_pair(l, r, options);
+  if (!pair.error.empty()) {
+    out.error = pair.error;
+    return out;
+  }
+  return result_of_tracked(recording, self.value().samples, left ? pair.left : pair.right);
+}
+
 RecordingResult result_of_tracked(const RecordingEntry& recording, const std::vector<core::ImuSample>& samples,
                                   const pipeline::TrackResult& tracked) {
   RecordingResult out;

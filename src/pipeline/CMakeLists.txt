@@ -8,6 +8,7 @@ add_library(footnav_pipeline
   gait_summary.cpp
   summary_json.cpp
   track.cpp
+  track_pair.cpp
 )
 add_library(footnav::pipeline ALIAS footnav_pipeline)
 set_target_properties(footnav_pipeline PROPERTIES EXPORT_NAME pipeline)

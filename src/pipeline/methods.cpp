@@ -78,6 +78,7 @@ class EskfMethod final : public CoreMethod<core::EskfTracker> {
     return out;
   }
   const core::Eskf* filter() const override { return &t_.filter(); }
+  core::EskfTracker* eskf_tracker() override { return &t_; }
   bool sample_diagnostics(const core::ImuSample&, SampleDiagnostics* out) const override {
     const core::ZeroVelocityDiagnostics& zv = t_.diagnostics().detector;
     out->gyro_heading_rad = NAN;

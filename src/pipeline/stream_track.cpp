@@ -201,6 +201,12 @@ void StreamTracker::finish() {
   add_tracker_figures(*m.tracker, m.options.method, m.smooth, &m.final_summary);
 }
 
+core::EskfTracker* StreamTracker::eskf_tracker() {
+  Impl& m = *impl_;
+  if (!m.tracker || m.smooth) return nullptr;
+  return m.tracker->eskf_tracker();
+}
+
 const Summary& StreamTracker::summary() const { return impl_->final_summary; }
 
 uint64_t StreamTracker::smoother_bytes() const {

@@ -34,12 +34,17 @@ struct RecordingEntry {
   std::string sensor;          ///< gaitmap-csv: left_sensor or right_sensor; else empty
   std::vector<TruthEntry> truth;
   GaitEventsTruth gait_events;  ///< annotated gait events; source empty when none
+  std::string foot;             ///< left, right, or empty (not said)
+  std::string partner;          ///< the id of the other foot's recording of the same walk, or empty
 };
 
 struct Manifest {
   std::filesystem::path path;  ///< the manifest file itself
   std::vector<RecordingEntry> recordings;
 };
+
+/// The recording of `id`, or null.
+const RecordingEntry* find_recording(const Manifest& manifest, const std::string& id);
 
 /// Reads and checks a manifest file.
 Result<Manifest> read_manifest(const std::filesystem::path& path);

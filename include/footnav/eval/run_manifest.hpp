@@ -11,6 +11,7 @@
 
 #include "footnav/eval/manifest.hpp"
 #include "footnav/pipeline/track.hpp"
+#include "footnav/pipeline/track_pair.hpp"
 #include "footnav/eval/results.hpp"
 
 namespace footnav::eval {
@@ -19,6 +20,11 @@ namespace footnav::eval {
 RecordingResult evaluate_recording(const RecordingEntry& recording, const std::string& method);
 /// The same with every tracking option given (options.method included).
 RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeline::TrackOptions& options);
+
+/// Tracked with its partner (the other foot of the same walk, core/pair): its metrics are its
+/// foot's in the fused solution. A recording without a partner is evaluated alone.
+RecordingResult evaluate_recording_paired(const Manifest& manifest, const RecordingEntry& recording,
+                                          const pipeline::PairOptions& options);
 
 /// The result of a recording already tracked: its metrics against the truth and the faults.
 RecordingResult result_of_tracked(const RecordingEntry& recording, const std::vector<core::ImuSample>& samples,

@@ -32,6 +32,8 @@ class MethodTracker {
   virtual uint32_t steps() const = 0;
   /// The filter whose states the smoother records (ESKF methods), or null.
   virtual const core::Eskf* filter() const { return nullptr; }
+  /// The ESKF tracker itself (ESKF methods), for updates from outside (two feet), or null.
+  virtual core::EskfTracker* eskf_tracker() { return nullptr; }
   /// Method-specific summary figures (the paper's C1 / C2 segment counts).
   virtual void add_to_summary(Summary*) const {}
   /// Heading and gait diagnostics of the last push (of `sample`), for plots: false when the

@@ -62,6 +62,10 @@ class StreamTracker {
   /// Bytes held for the whole-walk smoother so far (0 when not smoothing).
   uint64_t smoother_bytes() const;
 
+  /// The causal ESKF tracker behind this stream, for updates between samples (the two feet's
+  /// constraint); null for the paper's methods and when smoothing (the smoother would miss them).
+  core::EskfTracker* eskf_tracker();
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

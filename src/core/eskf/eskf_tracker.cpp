@@ -351,6 +351,18 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
   return out;
 }
 
+bool EskfTracker::external_update(const EskfVector& h, real residual, real noise_var) {
+  if (!diag_.common.initialised) return false;
+  if (!filter_.update_scalar(h, residual, noise_var)) {
+    ++faults_.rejected_updates;
+    return false;
+  }
+  last_pose_.p_w = filter_.p_w();
+  last_pose_.v_w = filter_.v_w();
+  last_pose_.q_b_to_w = filter_.q_b_to_w();
+  return true;
+}
+
 TrackerOutput EskfTracker::finish() {
   TrackerOutput out;
   out.pose = last_pose_;

@@ -94,6 +94,12 @@ class EskfTracker {
   const TrackerFaults& faults() const { return faults_; }
   uint32_t steps() const { return steps_; }
   uint64_t samples() const { return samples_; }
+  bool initialised() const { return diag_.common.initialised; }
+
+  /// A scalar measurement from outside this foot's sensors (the other foot, for two feet's
+  /// separation): Jacobian h, residual z - h(x), noise_var the innovation's variance beyond
+  /// h P h^T. The next pose and step start from the corrected state. False when not applied.
+  bool external_update(const EskfVector& h, real residual, real noise_var);
 
  private:
   void initialise();

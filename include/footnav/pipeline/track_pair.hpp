@@ -1,0 +1,60 @@
+// Two feet of one walker, tracked together: each foot's recording through its own tracker, the
+// samples of both taken in the order of one clock, and after every sample the separation
+// constraint (core/pair/separation_constraint.hpp) on the two filters where it binds. The
+// right foot's results come out in the pair's world (core/pair/pair_frame.hpp), so both tracks,
+// the body's and every step between the feet are in one frame. docs/two_feet.md.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "footnav/core/pair/pair_frame.hpp"
+#include "footnav/core/pair/separation_constraint.hpp"
+#include "footnav/pipeline/track.hpp"
+
+namespace footnav::pipeline {
+
+struct PairOptions {
+  TrackOptions track;                  ///< each foot's method and settings (gait is always analysed)
+  bool fuse = true;                    ///< false: each foot alone, only put in the pair's world
+  core::PairFrameSettings frame;
+  core::SeparationSettings separation;
+  /// The right recording's clock on the left's: t_left = t_right + offset + drift (t_right - reference).
+  double right_clock_offset_s = 0;
+  double right_clock_drift = 0;        ///< s/s
+  double right_clock_reference_s = 0;  ///< s, on the right clock
+};
+
+inline constexpr double kNoFigure = std::numeric_limits<double>::quiet_NaN();
+
+/// One step of the walker: a foot's initial contact, measured against the other foot standing.
+struct PairStep {
+  core::Foot foot = core::Foot::kLeft;  ///< the foot that landed
+  uint32_t stride = 0;                  ///< that foot's stride number
+  double t_ic_s = 0;                    ///< s, its initial contact (the left's clock)
+  double step_length_m = kNoFigure;     ///< m, from the other foot to this one along this foot's stride
+  double stride_width_m = kNoFigure;    ///< m, the same across it (always >= 0: the feet's distance sideways)
+  double double_support_s = kNoFigure;  ///< s, from this contact to the other foot's toe off
+};
+
+struct PairResult {
+  TrackResult left, right;              ///< both in the pair's world, the right on the left's clock
+  std::vector<core::Pose> body;         ///< mid-foot, one per left sample (at the left's times)
+  std::vector<double> separation_m;     ///< |p_left - p_right| at each left sample, m
+  std::vector<PairStep> steps;          ///< every step of either foot, in time order
+  bool frame_ready = false;             ///< the pair's world was found (else the right keeps its own)
+  double frame_ready_t_s = kNoFigure;   ///< s, when
+  double yaw_right_to_left_rad = 0;
+  core::SeparationDiagnostics separation;
+  std::string error;                    ///< empty on success
+};
+
+PairResult track_pair(const std::vector<core::ImuSample>& left, const std::vector<core::ImuSample>& right,
+                      const PairOptions& options);
+
+/// The steps between the feet from both feet's strides and final poses (in one world, one clock).
+std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& right);
+
+}  // namespace footnav::pipeline

@@ -1,0 +1,187 @@
+#include "footnav/pipeline/track_pair.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "footnav/pipeline/stream_track.hpp"
+
+namespace footnav::pipeline {
+
+namespace {
+
+/// Keeps what one foot's StreamTracker emits, and passes its steps to the pair's frame.
+class FootSink : public TrackSink {
+ public:
+  FootSink(TrackResult* result, core::Foot foot, core::PairFrame* frame) : result_(result), foot_(foot), frame_(frame) {}
+  void pose(uint64_t, const core::Pose& p) override { result_->poses.push_back(p); }
+  void step(const core::StepEvent& s) override {
+    result_->steps.push_back(s);
+    if (frame_->add_step(foot_, s.p_start_w, s.p_end_w)) became_ready = true;
+  }
+  void stride(const core::MeasuredStride& s) override { result_->strides.push_back(s); }
+  bool became_ready = false;
+
+ private:
+  TrackResult* result_;
+  core::Foot foot_;
+  core::PairFrame* frame_;
+};
+
+/// Puts the right foot's results into the pair's world.
+void to_pair_world(const core::PairFrame& frame, TrackResult* r) {
+  for (core::Pose& p : r->poses) {
+    p.p_w = frame.right_to_left(p.p_w);
+    p.v_w = frame.rotate(p.v_w);
+    p.q_b_to_w = frame.right_to_left(p.q_b_to_w);
+  }
+  const core::real yaw = frame.yaw_right_to_left_rad();
+  for (core::StepEvent& s : r->steps) {
+    s.p_start_w = frame.right_to_left(s.p_start_w);
+    s.p_end_w = frame.right_to_left(s.p_end_w);
+    s.velocity_error_w = frame.rotate(s.velocity_error_w);
+    s.heading_rad += yaw;
+  }
+  for (core::MeasuredStride& s : r->strides) {
+    s.events.p_start_w = frame.right_to_left(s.events.p_start_w);
+    s.events.p_end_w = frame.right_to_left(s.events.p_end_w);
+    s.events.heading_start_rad += yaw;
+    s.events.heading_end_rad += yaw;
+  }
+  const core::Vec3 last = r->poses.empty() ? core::Vec3{} : r->poses.back().p_w;
+  r->summary.final_position_m = {double(last.x), double(last.y), double(last.z)};
+}
+
+/// The position of a track at time t, interpolated between its poses (held beyond its ends).
+class TrackAt {
+ public:
+  explicit TrackAt(const std::vector<core::Pose>& poses) : poses_(poses) {}
+  core::Vec3 operator()(double t) {
+    if (poses_.empty()) return {};
+    while (next_ < poses_.size() && poses_[next_].t_s <= t) ++next_;
+    if (next_ == 0) return poses_.front().p_w;
+    if (next_ == poses_.size()) return poses_.back().p_w;
+    const core::Pose& a = poses_[next_ - 1];
+    const core::Pose& b = poses_[next_];
+    const double span = b.t_s - a.t_s;
+    const core::real f = span > 0 ? core::real((t - a.t_s) / span) : 0;
+    return a.p_w + (b.p_w - a.p_w) * f;
+  }
+
+ private:
+  const std::vector<core::Pose>& poses_;
+  size_t next_ = 0;  // the first pose after the last time asked (times are asked in order)
+};
+
+core::Vec3 position_at(const std::vector<core::Pose>& poses, double t) {
+  TrackAt at(poses);
+  return at(t);
+}
+
+}  // namespace
+
+std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& right) {
+  std::vector<PairStep> out;
+  const TrackResult* feet[2] = {&left, &right};
+  for (int k = 0; k < 2; ++k) {
+    const TrackResult& self = *feet[k];
+    const TrackResult& other = *feet[1 - k];
+    for (const core::MeasuredStride& s : self.strides) {
+      PairStep p;
+      p.foot = core::Foot(k);
+      p.stride = s.events.index;
+      p.t_ic_s = s.events.t_ic_s;
+      // The other foot stands while this one lands: the vector between them, along this
+      // foot's stride and across it.
+      const core::Vec3 d = s.events.p_end_w - s.events.p_start_w;
+      const double len = std::hypot(double(d.x), double(d.y));
+      const core::Vec3 other_w = position_at(other.poses, s.events.t_ic_s);
+      const core::Vec3 rel = s.events.p_end_w - other_w;
+      if (len > 0.1) {
+        const double ux = d.x / len, uy = d.y / len;
+        p.step_length_m = rel.x * ux + rel.y * uy;
+        p.stride_width_m = std::abs(-rel.x * uy + rel.y * ux);
+      }
+      // Double support: until the other foot's first toe off after this contact, if that
+      // comes before this foot's own next toe off.
+      for (const core::MeasuredStride& o : other.strides) {
+        if (o.events.t_tc_s <= s.events.t_ic_s) continue;
+        const double dt = o.events.t_tc_s - s.events.t_ic_s;
+        if (dt < 2.0) p.double_support_s = dt;  // a longer wait is standing, not walking
+        break;
+      }
+      out.push_back(p);
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const PairStep& a, const PairStep& b) { return a.t_ic_s < b.t_ic_s; });
+  return out;
+}
+
+PairResult track_pair(const std::vector<core::ImuSample>& left, const std::vector<core::ImuSample>& right,
+                      const PairOptions& options) {
+  PairResult result;
+  TrackOptions foot = options.track;
+  foot.gait = true;
+  foot.progress = nullptr;
+  core::PairFrame frame(options.frame);
+  core::SeparationConstraint constraint(options.separation);
+  FootSink left_sink(&result.left, core::Foot::kLeft, &frame);
+  FootSink right_sink(&result.right, core::Foot::kRight, &frame);
+  StreamTracker left_tracker(foot, &left_sink), right_tracker(foot, &right_sink);
+  if (!left_tracker.error().empty()) {
+    result.error = left_tracker.error();
+    return result;
+  }
+  core::EskfTracker* left_eskf = left_tracker.eskf_tracker();
+  core::EskfTracker* right_eskf = right_tracker.eskf_tracker();
+  if (options.fuse && (left_eskf == nullptr || right_eskf == nullptr)) {
+    result.error = "two feet are fused with a causal ESKF method, not `" + foot.method + "`" +
+                   (foot.smooth ? " smoothed" : "") + " (or pass no fusion)";
+    return result;
+  }
+  result.left.poses.reserve(left.size());
+  result.right.poses.reserve(right.size());
+
+  auto right_time = [&options](double t) {
+    return t + options.right_clock_offset_s + options.right_clock_drift * (t - options.right_clock_reference_s);
+  };
+  size_t i = 0, j = 0;
+  while (i < left.size() || j < right.size()) {
+    const bool take_left = j >= right.size() || (i < left.size() && left[i].t_s <= right_time(right[j].t_s));
+    if (take_left) {
+      left_tracker.push(left[i++]);
+    } else {
+      core::ImuSample s = right[j++];
+      s.t_s = right_time(s.t_s);
+      right_tracker.push(s);
+    }
+    if (left_sink.became_ready || right_sink.became_ready) {
+      left_sink.became_ready = right_sink.became_ready = false;
+      result.frame_ready_t_s = take_left ? left[i - 1].t_s : right_time(right[j - 1].t_s);
+      if (options.fuse) constraint.start(frame);
+    }
+    if (options.fuse) constraint.apply(left_eskf, right_eskf, frame);
+  }
+  left_tracker.finish();
+  right_tracker.finish();
+  result.left.summary = left_tracker.summary();
+  result.right.summary = right_tracker.summary();
+  result.frame_ready = frame.ready();
+  result.yaw_right_to_left_rad = frame.yaw_right_to_left_rad();
+  result.separation = constraint.diagnostics();
+  if (frame.ready()) to_pair_world(frame, &result.right);
+
+  TrackAt right_at(result.right.poses);
+  result.body.reserve(result.left.poses.size());
+  result.separation_m.reserve(result.left.poses.size());
+  for (const core::Pose& p : result.left.poses) {
+    const core::Vec3 r = right_at(p.t_s);
+    core::Pose b = p;
+    b.p_w = (p.p_w + r) * core::real(0.5);
+    result.body.push_back(b);
+    result.separation_m.push_back(double((p.p_w - r).norm()));
+  }
+  result.steps = pair_steps(result.left, result.right);
+  return result;
+}
+
+}  // namespace footnav::pipeline
