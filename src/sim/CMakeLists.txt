@@ -6,6 +6,7 @@ add_library(footnav_sim STATIC
   scenarios.cpp
   sensor_model.cpp
   simulate.cpp
+  simulate_pair.cpp
   tumble_motion.cpp
   walk_motion.cpp
 )

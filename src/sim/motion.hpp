@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "footnav/sim/simulate.hpp"
 #include "footnav/sim/truth.hpp"
 #include "footnav/sim/walk_plan.hpp"
 #include "jet.hpp"
@@ -29,8 +30,22 @@ class Motion {
   virtual std::vector<MagDisturbance> disturbances() const { return {}; }
 };
 
+/// Whose footprints make_walk lays out. single: the plan's footprints are the instrumented
+/// foot's. left, right: the plan's footprints are the walker's path (midline) and the foot is
+/// one of two, stride_width_m apart, in a world whose origin is the right sensor at t = 0.
+enum class WalkFoot { single, left, right };
+struct WalkFeet {
+  WalkFoot foot = WalkFoot::single;
+  double stride_width_m = 0;  ///< m, between the two feet's footprint lines (left, right only)
+};
+
 /// The walk of a plan, or an error message in *error (then nullptr).
-std::unique_ptr<Motion> make_walk(const WalkPlan& plan, std::string* error);
+std::unique_ptr<Motion> make_walk(const WalkPlan& plan, std::string* error,
+                                  const WalkFeet& feet = {});
+
+/// The samples and truth of a motion through the sensor model (simulate.cpp).
+SimulationResult simulate_motion(const Motion& motion, std::string name, uint64_t seed,
+                                 double rate_hz, const SensorModelSettings& sensor);
 
 /// Standing, then turning through many orientations in place, then standing.
 std::unique_ptr<Motion> make_tumble(double stand_s, double turn_s);

@@ -20,8 +20,10 @@ std::string list_names() {
   return s;
 }
 
-SimulationResult run(const detail::Motion& motion, std::string name, uint64_t seed, double rate_hz,
-                     const SensorModelSettings& sensor) {
+}  // namespace
+
+SimulationResult detail::simulate_motion(const Motion& motion, std::string name, uint64_t seed,
+                                         double rate_hz, const SensorModelSettings& sensor) {
   SimulationResult r;
   if (!(rate_hz >= kMinRate_hz && rate_hz <= kMaxRate_hz)) {
     r.error = "sample rate " + std::to_string(rate_hz) + " Hz: expected 100 to 1000 Hz";
@@ -76,8 +78,6 @@ SimulationResult run(const detail::Motion& motion, std::string name, uint64_t se
   return r;
 }
 
-}  // namespace
-
 SimulationResult simulate(const WalkPlan& plan, uint64_t seed, double rate_hz,
                           const SensorModelSettings& sensor) {
   std::string error;
@@ -87,14 +87,14 @@ SimulationResult simulate(const WalkPlan& plan, uint64_t seed, double rate_hz,
     r.error = error;
     return r;
   }
-  return run(*motion, "plan", seed, rate_hz, sensor);
+  return detail::simulate_motion(*motion, "plan", seed, rate_hz, sensor);
 }
 
 SimulationResult simulate(std::string_view scenario, uint64_t seed, double rate_hz,
                           const SensorModelSettings& sensor, const ScenarioOptions& options) {
   if (scenario == "mag-calibration") {
     const auto motion = detail::make_tumble(kTumbleStand_s, kTumbleTurn_s);
-    return run(*motion, std::string(scenario), seed, rate_hz, sensor);
+    return detail::simulate_motion(*motion, std::string(scenario), seed, rate_hz, sensor);
   }
   const std::optional<WalkPlan> plan = scenario_plan(scenario, options);
   if (!plan) {

@@ -12,6 +12,7 @@
 // foot never stops between heel-off, swing and heel strike.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "motion.hpp"
 
@@ -188,9 +189,105 @@ std::string check_plan(const WalkPlan& p) {
   return {};
 }
 
+std::string seconds(double t_s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", t_s);
+  return buf;
+}
+
+// Two feet alternate with a double support between every two strides, which needs the
+// movement shorter than half a period, and the left's extra strides need room in the stands.
+std::string check_pair(const WalkPlan& p) {
+  const GaitSettings& g = p.gait;
+  if (!(g.stance_fraction > 0.5))
+    return "gait.stance_fraction must be above 0.5 (both feet on the ground between strides)";
+  const double move = (1 - g.stance_fraction) * g.period_s;
+  if (!(p.segments.front().duration_s > 0.5 * g.period_s))
+    return "the first stand must last more than half a gait period (" +
+           seconds(0.5 * g.period_s) + " s): the left foot starts then";
+  bool walked = false, stood = false;
+  double stand_s = 0;  // since the last walking segment
+  for (size_t i = 0; i < p.segments.size(); ++i) {
+    const Segment& s = p.segments[i];
+    if (s.kind == SegmentKind::stand) {
+      stood = true;
+      stand_s += s.duration_s;
+      continue;
+    }
+    if (walked && stood && stand_s < move)
+      return "segment " + std::to_string(i) + ": the stands between two walks must last at least " +
+             seconds(move) + " s (one movement of the foot)";
+    walked = true;
+    stood = false;
+    stand_s = 0;
+  }
+  return {};
+}
+
+// The footprint moved sideways by d to its left (negative: to its right).
+Footprint sideways(const Footprint& f, double d) {
+  Footprint o = f;
+  o.x -= d * std::sin(f.yaw);
+  o.y += d * std::cos(f.yaw);
+  return o;
+}
+
+Footprint midpoint(const Footprint& a, const Footprint& b) {
+  return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z), 0.5 * (a.yaw + b.yaw)};
+}
+
+// The path's footprints and strides -> one foot's, in the frame of the right sensor at t = 0.
+// The right foot steps on the path shifted right; the left on the midpoints shifted left,
+// half a period earlier, with an extra half stride at the end of every walk between stands,
+// so both feet stand side by side at every stand.
+void split_feet(const WalkPlan& plan, const WalkFeet& feet, const std::vector<bool>& ends_run,
+                std::vector<Footprint>& fp, std::vector<Stride>& st,
+                std::vector<MagDisturbance>& dist) {
+  const double half = 0.5 * feet.stride_width_m;
+  // The right sensor starts where the single foot's would, so the world moves by this.
+  const Footprint r0 = sideways(fp.front(), -half);
+  const double dx = fp.front().x - r0.x, dy = fp.front().y - r0.y;
+  for (MagDisturbance& d : dist) {
+    d.center_w.x += core::real(dx);
+    d.center_w.y += core::real(dy);
+  }
+  auto place = [&](Footprint f) {
+    f.x += dx;
+    f.y += dy;
+    return f;
+  };
+  std::vector<Footprint> out;
+  if (feet.foot == WalkFoot::right) {
+    for (const Footprint& f : fp) out.push_back(place(sideways(f, -half)));
+    fp = std::move(out);
+    return;
+  }
+  const double half_period = 0.5 * plan.gait.period_s;
+  const double half_riser = 0.5 * plan.stairs.riser_m;
+  auto stairs_class = [&](const Footprint& a, const Footprint& b) {
+    const double dz = b.z - a.z;
+    return dz > half_riser ? 1 : (dz < -half_riser ? -1 : 0);
+  };
+  std::vector<Stride> left;
+  out.push_back(place(sideways(fp.front(), half)));
+  for (size_t k = 0; k < st.size(); ++k) {
+    out.push_back(place(sideways(midpoint(fp[k], fp[k + 1]), half)));
+    left.push_back({st[k].t0 - half_period, st[k].duration,
+                    stairs_class(out[out.size() - 2], out.back())});
+    if (ends_run[k]) {
+      out.push_back(place(sideways(fp[k + 1], half)));
+      left.push_back({st[k].t0 + half_period, st[k].duration,
+                      stairs_class(out[out.size() - 2], out.back())});
+    }
+  }
+  fp = std::move(out);
+  st = std::move(left);
+}
+
 }  // namespace
 
-std::unique_ptr<Motion> make_walk(const WalkPlan& plan, std::string* error) {
+std::unique_ptr<Motion> make_walk(const WalkPlan& plan, std::string* error,
+                                  const WalkFeet& feet) {
   if (std::string e = check_plan(plan); !e.empty()) {
     *error = "walk plan: " + e;
     return nullptr;
@@ -269,12 +366,14 @@ std::unique_ptr<Motion> make_walk(const WalkPlan& plan, std::string* error) {
   }
   // 3. Timing: a stride is a movement followed by a still stance.
   std::vector<Stride> st;
+  std::vector<bool> ends_run;  // the stride is the last before a stand (or the end)
   const double move = (1 - plan.gait.stance_fraction) * plan.gait.period_s;
   double t = 0;
   size_t k = 0;
   std::vector<MagDisturbance> dist = plan.mag_disturbances;
   for (const Segment& s : plan.segments) {
     if (s.kind == SegmentKind::stand) {
+      if (!ends_run.empty()) ends_run.back() = true;
       t += s.duration_s;
       continue;
     }
@@ -292,8 +391,17 @@ std::unique_ptr<Motion> make_walk(const WalkPlan& plan, std::string* error) {
     }
     for (uint32_t i = 0; i < s.strides; ++i, ++k) {
       st.push_back({t, move, steps[k].stairs});
+      ends_run.push_back(false);
       t += plan.gait.period_s;
     }
+  }
+  if (!ends_run.empty()) ends_run.back() = true;
+  if (feet.foot != WalkFoot::single) {
+    if (std::string e = check_pair(plan); !e.empty()) {
+      *error = "walk plan for two feet: " + e;
+      return nullptr;
+    }
+    split_feet(plan, feet, ends_run, fp, st, dist);
   }
   return std::make_unique<WalkMotion>(plan, std::move(fp), std::move(st), t, std::move(dist));
 }

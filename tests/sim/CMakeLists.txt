@@ -1,6 +1,7 @@
 # tests of footnav::sim
 footnav_add_test(sim_tests
   kinematics_test.cpp
+  pair_test.cpp
   random_test.cpp
   scenarios_test.cpp
   sensor_model_test.cpp

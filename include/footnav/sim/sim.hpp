@@ -7,5 +7,6 @@
 #include "footnav/sim/scenarios.hpp"
 #include "footnav/sim/sensor_model.hpp"
 #include "footnav/sim/simulate.hpp"
+#include "footnav/sim/simulate_pair.hpp"
 #include "footnav/sim/truth.hpp"
 #include "footnav/sim/walk_plan.hpp"
