@@ -1,5 +1,6 @@
 # footnav::pipeline: whole-recording runs of the core trackers on the host.
 add_library(footnav_pipeline
+  clock_alignment.cpp
   methods.cpp
   rts_smoother.cpp
   settings_fields.cpp
