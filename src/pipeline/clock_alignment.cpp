@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -324,7 +325,10 @@ ClockAlignment estimate_clock_alignment(const std::vector<core::ImuSample>& left
   double k_coarse = 0, curv = 0;
   size_t at = 0;
   if (!extremum(coarse, +1, k_coarse, at, curv)) {
-    r.error = "no common activity: the envelopes' correlation has no peak within +-" + std::to_string(cfg.search_s) + " s";
+    char text[128];
+    std::snprintf(text, sizeof text, "no common activity: the envelopes' correlation has no peak within +-%g s",
+                  cfg.search_s);
+    r.error = text;
     return r;
   }
   if (coarse.sd_left[at] < cfg.min_signal_std || coarse.sd_right[at] < cfg.min_signal_std) {
@@ -332,7 +336,10 @@ ClockAlignment estimate_clock_alignment(const std::vector<core::ImuSample>& left
     return r;
   }
   if (coarse.rho[at] < cfg.min_correlation) {
-    r.error = "the feet's walking envelopes do not match (correlation " + std::to_string(coarse.rho[at]) + ")";
+    char text[128];
+    std::snprintf(text, sizeof text, "the feet's walking envelopes do not match (correlation %.2f < %.2f)",
+                  coarse.rho[at], cfg.min_correlation);
+    r.error = text;
     return r;
   }
 
