@@ -220,8 +220,9 @@ int run_track_pair(const TrackArgs& a) {
   options.track.smooth = a.smooth;
   options.fuse = !a.no_fuse;
   options.separation.leg_length_m = core::real(a.leg_length_m);
-  options.separation.reach_m = core::real(a.reach_m);
+  options.separation.step_reach_m = core::real(a.reach_m);
   options.frame.initial_separation_m = core::real(a.initial_separation_m);
+  options.separation.lateral_centre_m = core::real(a.initial_separation_m);
   options.right_clock_offset_s = a.right_clock_offset_s;
   // A file with both feet (gaitmap) gives each foot its own sensor unless --sensor says.
   io::ReadOptions read_left = a.read, read_right = a.read;
@@ -275,8 +276,8 @@ int run_track_pair(const TrackArgs& a) {
     }
     const nlohmann::json& p = summary["pair"];
     if (!r.frame_ready) fmt::print("pair: the feet's common frame was not found (too few steps): tracked apart\n");
-    fmt::print("pair: reach {:.2f} m, {} constraint updates, max separation {:.2f} m\n", r.separation.reach_m,
-               r.separation.updates, p["max_separation_m"].get<double>());
+    fmt::print("pair: step reach {:.2f} m, {} constraint updates, max separation {:.2f} m\n",
+               r.separation.step_reach_m, r.separation.updates, p["max_separation_m"].get<double>());
     auto mean = [&p](const char* k) { return p[k].contains("mean") ? p[k]["mean"].get<double>() : NAN; };
     fmt::print("steps {}: step length {:.3f} m, stride width {:.3f} m, double support {:.3f} s (means)\n",
                r.steps.size(), mean("step_length_m"), mean("stride_width_m"), mean("double_support_s"));
@@ -298,11 +299,11 @@ void add_track(CLI::App& app, int* status) {
   left->needs(right);
   right->needs(left);
   cmd->add_flag("--no-fuse", args->no_fuse, "Two feet: track each foot alone (only put into one frame)");
-  cmd->add_option("--leg-length", args->leg_length_m, "Two feet: the walker's leg length, m (the reach is 1.2 x it; "
-                                                      "default: the reach is learned from the first steps)");
-  cmd->add_option("--reach", args->reach_m, "Two feet: the largest sensor-to-sensor distance, m (overrides --leg-length)");
+  cmd->add_option("--leg-length", args->leg_length_m, "Two feet: the walker's leg length, m (the step reach is 1.0 x it; "
+                                                      "default: the step reach is learned from the strides)");
+  cmd->add_option("--reach", args->reach_m, "Two feet: the largest distance of the feet along the walking direction, m (overrides --leg-length)");
   cmd->add_option("--initial-separation", args->initial_separation_m,
-                  "Two feet: the sensors' distance at the start, m, left of right (default 0.2)");
+                  "Two feet: the sensors' distance side by side, m, left of right: at the start and the usual one (default 0.2)");
   cmd->add_option("--right-clock-offset", args->right_clock_offset_s,
                   "Two feet: seconds added to the right recording's times to put them on the left's clock");
   cmd->add_option("-o,--output", args->trajectory_path,

@@ -63,12 +63,15 @@ io::Status write_pair_steps_csv(const std::string& path, const pipeline::PairRes
   auto opened = io::AtomicFileWriter::open(path);
   if (!opened) return opened.error();
   io::AtomicFileWriter& w = opened.value();
-  w.write("foot,stride,t_ic_s,step_length_m,stride_width_m,double_support_s\n");
+  w.write("foot,stride,t_ic_s,straight,step_length_m,stride_width_m,double_support_s\n");
   for (const pipeline::PairStep& s : r.steps) {
     w.write(foot_name(s.foot));
     w.put(',');
     w.write_uint(s.stride);
-    for (double v : {s.t_ic_s, s.step_length_m, s.stride_width_m, s.double_support_s}) {
+    w.put(',');
+    w.write_double(s.t_ic_s);
+    w.write(s.straight ? ",1" : ",0");
+    for (double v : { s.step_length_m, s.stride_width_m, s.double_support_s}) {
       w.put(',');
       if (std::isfinite(v)) w.write_double(v);
     }
@@ -87,13 +90,22 @@ nlohmann::json pair_summary_json(const pipeline::PairResult& r) {
     p["frame_ready_t_s"] = r.frame_ready_t_s;
     p["yaw_right_to_left_deg"] = r.yaw_right_to_left_rad * 180 / M_PI;
   }
-  p["reach_m"] = r.separation.reach_m;
+  p["step_reach_m"] = r.separation.step_reach_m;
+  p["max_normalised_separation"] = r.separation.max_after;
   p["constraint_updates"] = r.separation.updates;
   p["constraint_rejected"] = r.separation.rejected;
   double max_sep = 0;
   for (double s : r.separation_m) max_sep = std::max(max_sep, s);
   p["max_separation_m"] = max_sep;
   p["steps"] = r.steps.size();
+  int straight = 0, crossed = 0;
+  for (const pipeline::PairStep& s : r.steps) {
+    if (!s.straight) continue;
+    ++straight;
+    crossed += s.stride_width_m < 0;
+  }
+  p["straight_steps"] = straight;
+  p["crossed_steps"] = crossed;
   p["step_length_m"] = column_stats(r.steps, &pipeline::PairStep::step_length_m);
   p["stride_width_m"] = column_stats(r.steps, &pipeline::PairStep::stride_width_m);
   p["double_support_s"] = column_stats(r.steps, &pipeline::PairStep::double_support_s);

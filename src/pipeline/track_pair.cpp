@@ -12,11 +12,13 @@ namespace {
 /// Keeps what one foot's StreamTracker emits, and passes its steps to the pair's frame.
 class FootSink : public TrackSink {
  public:
-  FootSink(TrackResult* result, core::Foot foot, core::PairFrame* frame) : result_(result), foot_(foot), frame_(frame) {}
+  FootSink(TrackResult* result, core::Foot foot, core::PairFrame* frame, core::SeparationConstraint* constraint)
+      : result_(result), foot_(foot), frame_(frame), constraint_(constraint) {}
   void pose(uint64_t, const core::Pose& p) override { result_->poses.push_back(p); }
   void step(const core::StepEvent& s) override {
     result_->steps.push_back(s);
     if (frame_->add_step(foot_, s.p_start_w, s.p_end_w)) became_ready = true;
+    constraint_->add_step(foot_, s.p_start_w, s.p_end_w, s.heading_rad, *frame_);
   }
   void stride(const core::MeasuredStride& s) override { result_->strides.push_back(s); }
   bool became_ready = false;
@@ -25,6 +27,7 @@ class FootSink : public TrackSink {
   TrackResult* result_;
   core::Foot foot_;
   core::PairFrame* frame_;
+  core::SeparationConstraint* constraint_;
 };
 
 /// Puts the right foot's results into the pair's world.
@@ -72,6 +75,10 @@ class TrackAt {
   size_t next_ = 0;  // the first pose after the last time asked (times are asked in order)
 };
 
+constexpr double kMinStrideM = 0.1;          ///< m: a shorter stride has no direction
+constexpr double kStraightMinCos = 0.866;    ///< strides within 30 deg of each other: walking straight
+constexpr double kMaxDoubleSupportS = 2.0;   ///< s: a longer double support is standing
+
 core::Vec3 position_at(const std::vector<core::Pose>& poses, double t) {
   TrackAt at(poses);
   return at(t);
@@ -85,28 +92,58 @@ std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& rig
   for (int k = 0; k < 2; ++k) {
     const TrackResult& self = *feet[k];
     const TrackResult& other = *feet[1 - k];
-    for (const core::MeasuredStride& s : self.strides) {
+    size_t previous = 0;  // the other foot's strides that landed before this contact
+    for (size_t si = 0; si < self.strides.size(); ++si) {
+      const core::MeasuredStride& s = self.strides[si];
       PairStep p;
       p.foot = core::Foot(k);
       p.stride = s.events.index;
       p.t_ic_s = s.events.t_ic_s;
-      // The other foot stands while this one lands: the vector between them, along this
-      // foot's stride and across it.
+      while (previous < other.strides.size() && other.strides[previous].events.t_ic_s < s.events.t_ic_s) ++previous;
+      // The walking direction: this stride and the other foot's last one, when they agree.
       const core::Vec3 d = s.events.p_end_w - s.events.p_start_w;
       const double len = std::hypot(double(d.x), double(d.y));
-      const core::Vec3 other_w = position_at(other.poses, s.events.t_ic_s);
-      const core::Vec3 rel = s.events.p_end_w - other_w;
-      if (len > 0.1) {
-        const double ux = d.x / len, uy = d.y / len;
-        p.step_length_m = rel.x * ux + rel.y * uy;
-        p.stride_width_m = std::abs(-rel.x * uy + rel.y * ux);
+      double ux = 0, uy = 0;
+      if (len > kMinStrideM) {
+        ux = d.x / len;
+        uy = d.y / len;
       }
-      // Double support: until the other foot's first toe off after this contact, if that
-      // comes before this foot's own next toe off.
-      for (const core::MeasuredStride& o : other.strides) {
-        if (o.events.t_tc_s <= s.events.t_ic_s) continue;
-        const double dt = o.events.t_tc_s - s.events.t_ic_s;
-        if (dt < 2.0) p.double_support_s = dt;  // a longer wait is standing, not walking
+      if (len > kMinStrideM && previous > 0) {
+        const core::GaitStride& o = other.strides[previous - 1].events;
+        const core::Vec3 e = o.p_end_w - o.p_start_w;
+        const double elen = std::hypot(double(e.x), double(e.y));
+        if (elen > kMinStrideM) {
+          const double ox = e.x / elen, oy = e.y / elen;
+          p.straight = ux * ox + uy * oy >= kStraightMinCos && si > 0;
+          if (p.straight) {
+            // ... and this foot's stride before: the walker was not turning.
+            const core::GaitStride& b = self.strides[si - 1].events;
+            const core::Vec3 f = b.p_end_w - b.p_start_w;
+            const double flen = std::hypot(double(f.x), double(f.y));
+            p.straight = flen > kMinStrideM && (ux * f.x + uy * f.y) / flen >= kStraightMinCos &&
+                         (ox * f.x + oy * f.y) / flen >= kStraightMinCos;
+          }
+          if (p.straight) {
+            const double sx = ux + ox, sy = uy + oy, n = std::hypot(sx, sy);
+            ux = sx / n;
+            uy = sy / n;
+          }
+        }
+      }
+      // The other foot stands while this one lands: the vector between them, along the
+      // walking direction and across it.
+      if (len > kMinStrideM) {
+        const core::Vec3 rel = s.events.p_end_w - position_at(other.poses, s.events.t_ic_s);
+        p.step_length_m = rel.x * ux + rel.y * uy;
+        // Across, to the left: the left foot lands left of the right one.
+        const double leftward = -rel.x * uy + rel.y * ux;
+        p.stride_width_m = k == 0 ? leftward : -leftward;
+      }
+      // Double support: until the other foot's first toe off after this contact.
+      for (size_t i = previous; i < other.strides.size(); ++i) {
+        const double dt = other.strides[i].events.t_tc_s - s.events.t_ic_s;
+        if (dt <= 0) continue;
+        if (dt < kMaxDoubleSupportS) p.double_support_s = dt;  // a longer wait is standing, not walking
         break;
       }
       out.push_back(p);
@@ -124,8 +161,8 @@ PairResult track_pair(const std::vector<core::ImuSample>& left, const std::vecto
   foot.progress = nullptr;
   core::PairFrame frame(options.frame);
   core::SeparationConstraint constraint(options.separation);
-  FootSink left_sink(&result.left, core::Foot::kLeft, &frame);
-  FootSink right_sink(&result.right, core::Foot::kRight, &frame);
+  FootSink left_sink(&result.left, core::Foot::kLeft, &frame, &constraint);
+  FootSink right_sink(&result.right, core::Foot::kRight, &frame, &constraint);
   StreamTracker left_tracker(foot, &left_sink), right_tracker(foot, &right_sink);
   if (!left_tracker.error().empty()) {
     result.error = left_tracker.error();
@@ -157,7 +194,16 @@ PairResult track_pair(const std::vector<core::ImuSample>& left, const std::vecto
     if (left_sink.became_ready || right_sink.became_ready) {
       left_sink.became_ready = right_sink.became_ready = false;
       result.frame_ready_t_s = take_left ? left[i - 1].t_s : right_time(right[j - 1].t_s);
-      if (options.fuse) constraint.start(frame);
+      if (options.fuse) {
+        // The common frame is known as well as its turn and shift: half of each on each foot.
+        const core::real yaw_var = frame.yaw_std_rad() * frame.yaw_std_rad() / 2;
+        const core::real shift_var = frame.shift_std_m() * frame.shift_std_m() / 2;
+        for (core::EskfTracker* t : {left_eskf, right_eskf}) {
+          t->external_variance(core::kEskfTheta + 2, yaw_var);
+          t->external_variance(core::kEskfP + 0, shift_var);
+          t->external_variance(core::kEskfP + 1, shift_var);
+        }
+      }
     }
     if (options.fuse) constraint.apply(left_eskf, right_eskf, frame);
   }

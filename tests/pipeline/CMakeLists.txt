@@ -1,6 +1,7 @@
 # tests of footnav::pipeline
 footnav_add_test(footnav_pipeline_tests
   clock_alignment_test.cpp
+  track_pair_sim_test.cpp
   stream_track_test.cpp
   rts_smoother_test.cpp
   contract_test.cpp

@@ -30,12 +30,15 @@ struct PairOptions {
 inline constexpr double kNoFigure = std::numeric_limits<double>::quiet_NaN();
 
 /// One step of the walker: a foot's initial contact, measured against the other foot standing.
+/// The walking direction is the mean of this stride's and the other foot's last one when the
+/// walker goes straight (the two and this foot's stride before agree), else this stride's own.
 struct PairStep {
   core::Foot foot = core::Foot::kLeft;  ///< the foot that landed
   uint32_t stride = 0;                  ///< that foot's stride number
   double t_ic_s = 0;                    ///< s, its initial contact (the left's clock)
-  double step_length_m = kNoFigure;     ///< m, from the other foot to this one along this foot's stride
-  double stride_width_m = kNoFigure;    ///< m, the same across it (always >= 0: the feet's distance sideways)
+  bool straight = false;                ///< this stride, its foot's one before and the other foot's last within 30 deg
+  double step_length_m = kNoFigure;     ///< m, from the other foot to this one along the walking direction
+  double stride_width_m = kNoFigure;    ///< m, the same across it: > 0 with each foot on its side, < 0 crossed
   double double_support_s = kNoFigure;  ///< s, from this contact to the other foot's toe off
 };
 

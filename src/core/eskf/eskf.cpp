@@ -145,6 +145,8 @@ void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
   P_prior_ = P_;
 }
 
+void Eskf::add_variance(int index, real var) { P_.a[index][index] += var; }
+
 bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
   Mat3 S = P_.block3(o, o);
   for (int i = 0; i < 3; ++i) S.m[i][i] += noise_var[i];

@@ -90,6 +90,9 @@ class Eskf {
   /// A scalar measurement with Jacobian h (1 x 15).
   bool update_scalar(const EskfVector& h, real residual, real noise_var);
 
+  /// Adds var to the variance of one state (an uncertainty the filter did not know of).
+  void add_variance(int index, real var);
+
   /// A direct observation of one state (h = the unit row at `index`, e.g. kEskfP + 2 for
   /// height): update_scalar without the product P h^T.
   bool update_state(int index, real residual, real noise_var);

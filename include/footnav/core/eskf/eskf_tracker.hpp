@@ -95,11 +95,15 @@ class EskfTracker {
   uint32_t steps() const { return steps_; }
   uint64_t samples() const { return samples_; }
   bool initialised() const { return diag_.common.initialised; }
+  /// The foot stands (the zero-velocity detector's stance at the last sample).
+  bool in_stance() const { return !in_swing_; }
 
   /// A scalar measurement from outside this foot's sensors (the other foot, for two feet's
   /// separation): Jacobian h, residual z - h(x), noise_var the innovation's variance beyond
   /// h P h^T. The next pose and step start from the corrected state. False when not applied.
   bool external_update(const EskfVector& h, real residual, real noise_var);
+  /// An uncertainty from outside (the two feet's common frame): var added to state `index`.
+  void external_variance(int index, real var) { filter_.add_variance(index, var); }
 
  private:
   void initialise();

@@ -20,6 +20,8 @@ struct PairFrameSettings {
   uint32_t steps = 4;                   ///< steps of each foot whose net displacement gives the turn
   real min_net_m = real(1.5);           ///< m: ... when it is at least this long (a walk, not a shuffle)
   real initial_separation_m = real(0.2);  ///< m: the sensors' distance at the start, left of right
+  real initial_separation_std_m = real(0.1);  ///< m: how well that is known
+  real min_yaw_std_rad = real(0.0175);  ///< rad: the turn is never known better than this (1 deg)
 };
 
 class PairFrame {
@@ -31,6 +33,9 @@ class PairFrame {
 
   bool ready() const { return ready_; }
   real yaw_right_to_left_rad() const { return yaw_; }
+  /// rad: the turn's uncertainty, from the scatter of the steps' directions about their means.
+  real yaw_std_rad() const { return yaw_std_; }
+  real shift_std_m() const { return settings_.initial_separation_std_m; }
   const Vec3& t_right_to_left_m() const { return t_; }
   /// A right-world position (velocity: without the shift) in the pair's world.
   Vec3 right_to_left(const Vec3& p_right_w) const { return rotate(p_right_w) + t_; }
@@ -39,16 +44,14 @@ class PairFrame {
   Vec3 rotate_inverse(const Vec3& v_w) const;
   /// The right foot's attitude in the pair's world.
   Quat right_to_left(const Quat& q_b_to_right_w) const;
-  /// The longest step seen before the frame was ready, m (for a reach learned from the walk).
-  real longest_step_m() const { return longest_step_m_; }
 
  private:
   PairFrameSettings settings_;
   Vec3 net_[2];
+  Vec3 unit_sum_[2];  ///< the steps' unit directions, summed
   uint32_t count_[2] = {0, 0};
-  real longest_step_m_ = 0;
   bool ready_ = false;
-  real yaw_ = 0, cos_ = 1, sin_ = 0;
+  real yaw_ = 0, cos_ = 1, sin_ = 0, yaw_std_ = 0;
   Vec3 t_;
 };
 
