@@ -47,7 +47,7 @@ struct TrackArgs {
   double leg_length_m = 0;
   double reach_m = 0;
   double initial_separation_m = core::PairFrameSettings{}.initial_separation_m;
-  double right_clock_offset_s = 0;
+  std::string clock = "auto";  ///< two feet: auto, common or gait
 };
 
 /// Writes what the tracker emits straight into the output files as it comes; keeps the whole
@@ -223,7 +223,7 @@ int run_track_pair(const TrackArgs& a) {
   options.separation.step_reach_m = core::real(a.reach_m);
   options.frame.initial_separation_m = core::real(a.initial_separation_m);
   options.separation.lateral_centre_m = core::real(a.initial_separation_m);
-  options.right_clock_offset_s = a.right_clock_offset_s;
+  options.estimate_clock = a.clock == "gait" || (a.clock == "auto" && !pipeline::same_recording(a.left_path, a.right_path));
   // A file with both feet (gaitmap) gives each foot its own sensor unless --sensor says.
   io::ReadOptions read_left = a.read, read_right = a.read;
   if (a.read.sensor.empty()) {
@@ -275,6 +275,9 @@ int run_track_pair(const TrackArgs& a) {
                  s.final_position_m[0], s.final_position_m[1], s.final_position_m[2]);
     }
     const nlohmann::json& p = summary["pair"];
+    if (r.clock_estimated)
+      fmt::print("pair: right clock {:+.3f} s +- {:.3f} s, drift {:+.0f} ppm (from the gait)\n", r.clock.offset_s,
+                 r.clock.offset_std_s, r.clock.drift * 1e6);
     if (!r.frame_ready) fmt::print("pair: the feet's common frame was not found (too few steps): tracked apart\n");
     fmt::print("pair: step reach {:.2f} m, {} constraint updates, max separation {:.2f} m\n",
                r.separation.step_reach_m, r.separation.updates, p["max_separation_m"].get<double>());
@@ -304,8 +307,10 @@ void add_track(CLI::App& app, int* status) {
   cmd->add_option("--reach", args->reach_m, "Two feet: the largest distance of the feet along the walking direction, m (overrides --leg-length)");
   cmd->add_option("--initial-separation", args->initial_separation_m,
                   "Two feet: the sensors' distance side by side, m, left of right: at the start and the usual one (default 0.2)");
-  cmd->add_option("--right-clock-offset", args->right_clock_offset_s,
-                  "Two feet: seconds added to the right recording's times to put them on the left's clock");
+  cmd->add_option("--clock", args->clock,
+                  "Two feet: common (the recordings share a clock), gait (the right's offset and drift found from "
+                  "the gait) or auto (common for one file with both feet, else gait)")
+      ->check(CLI::IsMember({"auto", "common", "gait"}));
   cmd->add_option("-o,--output", args->trajectory_path,
                   "Trajectory CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step");
   cmd->add_option("--steps", args->steps_path, "Steps CSV: one row per detected step");

@@ -85,6 +85,15 @@ nlohmann::json pair_summary_json(const pipeline::PairResult& r) {
   j["left"] = summary_json(r.left.summary, nullptr);
   j["right"] = summary_json(r.right.summary, nullptr);
   nlohmann::json& p = j["pair"];
+  nlohmann::json& c = p["clock"];
+  c["estimated"] = r.clock_estimated;
+  c["offset_s"] = r.clock.offset_s;
+  c["drift"] = r.clock.drift;
+  if (r.clock_estimated) {
+    c["offset_std_s"] = r.clock.offset_std_s;
+    c["drift_std"] = r.clock.drift_std;
+    c["windows"] = r.clock.windows;
+  }
   p["frame_ready"] = r.frame_ready;
   if (r.frame_ready) {
     p["frame_ready_t_s"] = r.frame_ready_t_s;

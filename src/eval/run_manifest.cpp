@@ -73,7 +73,9 @@ RecordingResult evaluate_recording_paired(const Manifest& manifest, const Record
   const bool left = recording.foot == "left";
   const std::vector<core::ImuSample>& l = left ? self.value().samples : other.value().samples;
   const std::vector<core::ImuSample>& r = left ? other.value().samples : self.value().samples;
-  pipeline::PairResult pair = pipeline::track_pair(l, r, options);
+  pipeline::PairOptions paired = options;
+  paired.estimate_clock = !pipeline::same_recording(recording.path.string(), partner->path.string());
+  pipeline::PairResult pair = pipeline::track_pair(l, r, paired);
   if (!pair.error.empty()) {
     out.error = pair.error;
     return out;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <system_error>
 
 #include "footnav/pipeline/stream_track.hpp"
 
@@ -153,6 +155,11 @@ std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& rig
   return out;
 }
 
+bool same_recording(const std::string& left_path, const std::string& right_path) {
+  std::error_code ec;
+  return left_path == right_path || std::filesystem::equivalent(left_path, right_path, ec);
+}
+
 PairResult track_pair(const std::vector<core::ImuSample>& left, const std::vector<core::ImuSample>& right,
                       const PairOptions& options) {
   PairResult result;
@@ -178,9 +185,18 @@ PairResult track_pair(const std::vector<core::ImuSample>& left, const std::vecto
   result.left.poses.reserve(left.size());
   result.right.poses.reserve(right.size());
 
-  auto right_time = [&options](double t) {
-    return t + options.right_clock_offset_s + options.right_clock_drift * (t - options.right_clock_reference_s);
-  };
+  result.clock = options.clock;
+  if (options.estimate_clock) {
+    result.clock = estimate_clock_alignment(left, right, options.clock_settings);
+    result.clock_estimated = true;
+    if (!result.clock.error.empty()) {
+      result.error = "the two feet's clocks could not be aligned from the gait: " + result.clock.error +
+                     " (recordings on one clock need no aligning)";
+      return result;
+    }
+  }
+  const ClockAlignment& clock = result.clock;
+  auto right_time = [&clock](double t) { return clock.to_left(t); };
   size_t i = 0, j = 0;
   while (i < left.size() || j < right.size()) {
     const bool take_left = j >= right.size() || (i < left.size() && left[i].t_s <= right_time(right[j].t_s));

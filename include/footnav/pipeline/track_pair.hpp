@@ -12,6 +12,7 @@
 
 #include "footnav/core/pair/pair_frame.hpp"
 #include "footnav/core/pair/separation_constraint.hpp"
+#include "footnav/pipeline/clock_alignment.hpp"
 #include "footnav/pipeline/track.hpp"
 
 namespace footnav::pipeline {
@@ -21,11 +22,15 @@ struct PairOptions {
   bool fuse = true;                    ///< false: each foot alone, only put in the pair's world
   core::PairFrameSettings frame;
   core::SeparationSettings separation;
-  /// The right recording's clock on the left's: t_left = t_right + offset + drift (t_right - reference).
-  double right_clock_offset_s = 0;
-  double right_clock_drift = 0;        ///< s/s
-  double right_clock_reference_s = 0;  ///< s, on the right clock
+  /// The right recording's clock on the left's: the two share one (plus the alignment's fixed
+  /// offset and drift below), or it is found from the gait (clock_alignment.hpp).
+  bool estimate_clock = false;
+  ClockAlignmentSettings clock_settings;
+  ClockAlignment clock;                ///< used as given unless estimate_clock
 };
+
+/// The recordings' clock: one file with both feet shares one; two devices need aligning.
+bool same_recording(const std::string& left_path, const std::string& right_path);
 
 inline constexpr double kNoFigure = std::numeric_limits<double>::quiet_NaN();
 
@@ -51,6 +56,8 @@ struct PairResult {
   double frame_ready_t_s = kNoFigure;   ///< s, when
   double yaw_right_to_left_rad = 0;
   core::SeparationDiagnostics separation;
+  ClockAlignment clock;                 ///< the right clock on the left's, as used
+  bool clock_estimated = false;         ///< found from the gait (else given)
   std::string error;                    ///< empty on success
 };
 
