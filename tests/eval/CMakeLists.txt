@@ -24,3 +24,7 @@ target_link_libraries(eval_manifest_run_test PRIVATE footnav::eval)
 # The command through the built binary.
 footnav_add_test(eval_cli_test cli_eval_test.cpp)
 target_link_libraries(eval_cli_test PRIVATE footnav::io nlohmann_json::nlohmann_json)
+
+# Both feet fused on the real pairs (skips without FOOTNAV_DATA).
+footnav_add_test(eval_pair_data_test pair_data_test.cpp)
+target_link_libraries(eval_pair_data_test PRIVATE footnav::eval nlohmann_json::nlohmann_json)
