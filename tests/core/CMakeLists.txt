@@ -11,6 +11,7 @@ footnav_add_test(footnav_core_tests
   test_paper_tracker.cpp
   test_mpu6050.cpp
   test_hmc5883l.cpp
+  test_pair.cpp
 )
 target_link_libraries(footnav_core_tests PRIVATE footnav::core)
 

@@ -79,6 +79,7 @@ void SeparationConstraint::walking_direction(const EskfTracker& left, const Eskf
 }
 
 real SeparationConstraint::normalised(const Vec3& d_w) const {
+  if (!(diag_.step_reach_m > 0)) return 0;  // no reach yet: nothing binds
   if (!straight_) {
     const real h = horizontal(d_w) / diag_.step_reach_m, v = d_w.z / settings_.vertical_reach_m;
     return std::sqrt(h * h + v * v);
