@@ -16,12 +16,6 @@
 namespace footnav::eval {
 namespace {
 
-const RecordingEntry* find_recording(const Manifest& m, const std::string& id) {
-  for (const RecordingEntry& r : m.recordings)
-    if (r.id == id) return &r;
-  return nullptr;
-}
-
 double mean_length_m(const std::vector<StrideLength>& strides) {
   double sum = 0;
   std::size_t n = 0;
