@@ -80,3 +80,40 @@ TEST(TrackPairSim, TenMinuteWalkFusedFeetEndCloserThanEachAlone) {
 
 }  // namespace
 }  // namespace footnav::pipeline
+
+namespace footnav::pipeline {
+namespace {
+
+// A second device's clock: the right stamps late and running fast. Aligned from the gait, the
+// fused feet come out as on one clock.
+TEST(TrackPairSim, TheRightClocksOffsetAndDriftAreFoundFromTheGait) {
+  sim::PairSimulationOptions late;
+  late.right_clock_offset_s = 0.737;
+  late.right_clock_drift = 200e-6;
+  const sim::WalkPlan plan = sim::rectangle_laps_plan(300);
+  const sim::PairSimulationResult common = sim::simulate_pair(plan, 3);
+  const sim::PairSimulationResult shifted = sim::simulate_pair(plan, 3, sim::kPaperRate_hz, {}, late);
+  ASSERT_TRUE(common.ok() && shifted.ok());
+  const PairResult one_clock = track_pair(common.pair.left.samples, common.pair.right.samples, PairOptions{});
+  PairOptions gait_clock;
+  gait_clock.estimate_clock = true;
+  const PairResult aligned = track_pair(shifted.pair.left.samples, shifted.pair.right.samples, gait_clock);
+  ASSERT_TRUE(aligned.error.empty()) << aligned.error;
+  ASSERT_TRUE(aligned.clock_estimated);
+  // t_left = t_right + offset + drift (t_right - reference): the stamps' own error undone.
+  const double t = 150;
+  const double stamped = t + late.right_clock_offset_s + late.right_clock_drift * t;
+  const double error_s = aligned.clock.to_left(stamped) - t;
+  std::printf("right clock: offset %+.4f s +- %.4f s, drift %+.1f ppm +- %.1f ppm; at 150 s %+.1f ms off\n",
+              aligned.clock.offset_s, aligned.clock.offset_std_s, aligned.clock.drift * 1e6, aligned.clock.drift_std * 1e6,
+              error_s * 1e3);
+  EXPECT_LT(std::abs(error_s), 0.01);
+  EXPECT_LT(std::abs(error_s), 3 * aligned.clock.offset_std_s + 0.002);
+  // The same steps, and the feet end where they end on one clock.
+  EXPECT_EQ(aligned.steps.size(), one_clock.steps.size());
+  EXPECT_LT(error_2d(aligned.right.poses.back().p_w, one_clock.right.poses.back().p_w), 0.1);
+  EXPECT_LT(error_2d(aligned.left.poses.back().p_w, one_clock.left.poses.back().p_w), 0.1);
+}
+
+}  // namespace
+}  // namespace footnav::pipeline
