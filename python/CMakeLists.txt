@@ -25,6 +25,7 @@ pybind11_add_module(footnav_python MODULE
   src/stream.cpp
   src/manifest.cpp
   src/gait.cpp
+  src/pair.cpp
 )
 set_target_properties(footnav_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${FOOTNAV_PY_PACKAGE})
@@ -33,7 +34,7 @@ target_link_libraries(footnav_python PRIVATE footnav::core footnav::pipeline foo
 
 # The pure-Python part of the package, copied beside the compiled module.
 set(FOOTNAV_PY_FILES footnav/__init__.py footnav/_core.pyi footnav/py.typed
-  footnav/_cohort.py footnav/_recordings.py footnav/_track_one.py footnav/_tables.py footnav/_files.py footnav/_gait.py)
+  footnav/_cohort.py footnav/_recordings.py footnav/_track_one.py footnav/_tables.py footnav/_files.py footnav/_gait.py footnav/_pair.py)
 foreach(f IN LISTS FOOTNAV_PY_FILES)
   configure_file(${f} ${CMAKE_CURRENT_BINARY_DIR}/${f} COPYONLY)
 endforeach()

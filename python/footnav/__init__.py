@@ -11,6 +11,9 @@ body frame to the world (q_b_to_w); the accelerometer reads specific force (+g u
     g = footnav.gait("walk.csv", method="eskf")
     g["stride_length_m"], g["walk"]["parameters"]["stride_time_s"]["mean"]  # m; s
 
+    pair = footnav.track_pair("left.txt", "right.txt")  # both feet of one walker, fused
+    pair.steps["stride_width_m"], pair.left.position, pair.body["p_w"]  # m
+
     strides, summaries, _ = footnav.cohort("manifest.json")  # many recordings, with Dask
 """
 
@@ -19,6 +22,7 @@ from ._core import (
     FORMATS,
     METHODS,
     STEP_DTYPE,
+    PairResult,
     Recording,
     Tracker,
     TrackResult,
@@ -31,6 +35,7 @@ from ._core import (
 )
 from ._cohort import Cohort, cohort
 from ._gait import gait
+from ._pair import track_pair
 
 __all__ = [
     "Cohort",
@@ -38,6 +43,7 @@ __all__ = [
     "FORMATS",
     "METHODS",
     "STEP_DTYPE",
+    "PairResult",
     "Recording",
     "Tracker",
     "TrackResult",
@@ -49,4 +55,5 @@ __all__ = [
     "methods",
     "read",
     "track",
+    "track_pair",
 ]

@@ -51,6 +51,9 @@ class TrackResult:
     summary: dict[str, Any]
     """samples, duration_s, steps, distance_2d_m, final_position_m, return_error_2d_m,
     return_error_3d_m, faults {...}, c1_segments, c2_segments."""
+    strides: Optional[dict[str, Any]]
+    """StrideColumns with "bouts" and "walk", as footnav.gait returns them, where the gait was
+    analysed (each foot of a PairResult); None from track and Tracker.result."""
     def __len__(self) -> int: ...
 
 class Recording:
@@ -113,6 +116,62 @@ def _gait(
     """footnav.gait on arrays: StrideColumns, with "bouts" (a list of {"bout", "strides",
     "t_start_s", "t_end_s", "parameters": {name: {"n", "mean", "sd", "cv"}}}) and "walk" (the
     same over the whole walk, bout 0, or None without strides)."""
+
+PairStepColumns = dict[str, npt.NDArray[Any]]
+"""{column: (K,) array}, every step of either foot in time order, the columns of `footnav track
+--left --right --steps`: foot (str, "left" or "right"), stride (int64, that foot's stride
+number), t_ic_s (s, its initial contact, the left's clock), straight (bool), step_length_m,
+stride_width_m (m, > 0 with each foot on its side, < 0 crossed), double_support_s (s); float64,
+NaN where a step has no value."""
+
+class PairResult:
+    """Two feet of one walker tracked together, in one world (the left's) and on the left's
+    clock."""
+
+    method: str
+    fused: bool
+    """False: each foot tracked alone, only the right put into the left's world."""
+    left: TrackResult
+    """The left foot, with its strides."""
+    right: TrackResult
+    """The right foot in the pair's world, its times on the left's clock, with its strides."""
+    body: dict[str, FloatArray]
+    """t_s (N,) s and p_w (N, 3) m: mid-foot at the left's samples."""
+    separation_m: FloatArray
+    """(N,) m, the distance of the feet at the left's samples."""
+    steps: PairStepColumns
+    clock: dict[str, Union[float, int, bool]]
+    """estimated (bool), offset_s (s), drift (s/s), reference_t_s (s, right clock), offset_std_s
+    (s), drift_std (s/s), windows: t_left = t_right + offset_s + drift (t_right - reference_t_s)."""
+    frame: dict[str, Union[float, bool]]
+    """ready (bool), ready_t_s (s, NaN when not found), yaw_right_to_left_rad (rad)."""
+    constraint: dict[str, Union[float, int]]
+    """step_reach_m (m), updates, rejected (samples), max_before, max_after (the normalised
+    separation, 1 on the reach)."""
+
+def _track_pair(
+    left_t: ArrayLike,
+    left_accel: ArrayLike,
+    left_gyro: ArrayLike,
+    left_mag: Optional[ArrayLike],
+    right_t: ArrayLike,
+    right_accel: ArrayLike,
+    right_gyro: ArrayLike,
+    right_mag: Optional[ArrayLike],
+    method: str = "eskf",
+    *,
+    check_finite: bool = True,
+    fuse: bool = True,
+    leg_length_m: Optional[float] = None,
+    reach_m: Optional[float] = None,
+    initial_separation_m: float = 0.2,
+    estimate_clock: bool = False,
+    **settings: Any,
+) -> PairResult:
+    """footnav.track_pair on arrays; the right's clock from the gait when estimate_clock."""
+
+def _same_recording(left_path: str, right_path: str) -> bool:
+    """Whether the two paths are one file."""
 
 def read(
     path: str,

@@ -18,6 +18,7 @@
 #include "footnav/report/map_collector.hpp"
 #include "footnav/io/geo.hpp"
 #include "manifest.hpp"
+#include "pair.hpp"
 #include "results.hpp"
 #include "settings.hpp"
 #include "stream.hpp"
@@ -197,7 +198,9 @@ A tracked recording, one row per input sample:
   quaternion (N, 4) q_b_to_w (body to world, Hamilton, w x y z); stance (N,) bool;
   step (N,) uint32, steps ended at or before the sample; poses, the (N,) records these arrays
   are views of (fields t_s, p_w, v_w, q_b_to_w, stance, step; no copy); steps, one record per step
-  (footnav.STEP_DTYPE); summary, the dict of `footnav track --summary`; method.
+  (footnav.STEP_DTYPE); summary, the dict of `footnav track --summary`; method; strides, the
+  stride columns with "bouts" and "walk" as footnav.gait returns them where the gait was
+  analysed (footnav.track_pair), else None.
 )doc")
       .def_readonly("method", &PyTrackResult::method)
       .def_readonly("poses", &PyTrackResult::poses)
@@ -209,6 +212,7 @@ A tracked recording, one row per input sample:
       .def_readonly("step", &PyTrackResult::step)
       .def_readonly("steps", &PyTrackResult::steps)
       .def_readonly("summary", &PyTrackResult::summary)
+      .def_readonly("strides", &PyTrackResult::strides)
       .def("__len__", [](const PyTrackResult& r) { return r.t.shape(0); })
       .def("__repr__", [](const PyTrackResult& r) {
         return "<footnav.TrackResult method=" + r.method + " samples=" + std::to_string(r.t.shape(0)) +
@@ -287,4 +291,5 @@ returns the document of `footnav eval --manifest PATH --json`: {"method", "recor
         "Every setting keyword `method` accepts, with its default (units in the names).");
   register_tracker(m);
   register_manifest(m);
+  register_pair(m);
 }

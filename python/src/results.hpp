@@ -51,6 +51,7 @@ struct PyTrackResult {
   py::array step;        ///< (N,) uint32: steps ended at or before the sample
   py::array steps;       ///< structured, one record per step
   py::dict summary;
+  py::object strides = py::none();  ///< the gait_dict() of the strides, when they were analysed
 };
 
 /// The arrays are views into one block of core::Pose records that the result owns (no copy
