@@ -17,7 +17,9 @@
 #include "footnav/report/manifest_truth.hpp"
 #include "footnav/report/progress_bar.hpp"
 #include "footnav/report/truth.hpp"
+#include "footnav/report/pair_report.hpp"
 #include "json_output.hpp"
+#include "pair_outputs.hpp"
 #include "reader_options.hpp"
 
 namespace footnav::app {
@@ -36,6 +38,7 @@ struct ReportArgs {
   bool no_mag = false;
   bool quiet = false;
   io::ReadOptions read;
+  PairArgs pair;  ///< two feet of one walker
 };
 
 /// The manifest's entry named `id`, or null after printing why.
@@ -51,7 +54,57 @@ std::optional<eval::RecordingEntry> manifest_entry(const std::string& path, cons
   return std::nullopt;
 }
 
+/// The page written all or nothing; returns the exit status.
+int write_page(const std::string& path, const std::string& html) {
+  auto w = io::AtomicFileWriter::open(path);
+  if (!w) {
+    print_error(w.error().to_string());
+    return 1;
+  }
+  w.value().write(html);
+  if (io::Status st = w.value().commit(); !st) {
+    print_error(st.error().to_string());
+    return 1;
+  }
+  return 0;
+}
+
+/// Both feet on one page.
+int run_report_pair(const ReportArgs& a) {
+  if (!a.truth.empty() || !a.manifest.empty()) {
+    print_error("report: --truth and --manifest are for one foot, not with --left and --right");
+    return 1;
+  }
+  pipeline::PairOptions options;
+  if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options.track)) return 1;
+  TrackedPair tracked;
+  if (int status = track_pair_files(a.pair, a.read, options, &tracked); status != 0) return status;
+  const pipeline::PairResult& r = tracked.result;
+  report::PairReportData data;
+  data.title = a.title.empty() ? std::filesystem::path(a.pair.left_path).filename().string() + " + " +
+                                     std::filesystem::path(a.pair.right_path).filename().string()
+                               : a.title;
+  data.left_path = a.pair.left_path;
+  data.right_path = a.pair.right_path;
+  data.left_format = tracked.left.format;
+  data.right_format = tracked.right.format;
+  data.method = a.method;
+  data.result = &r;
+  data.gait = options.track.paper.gait;
+  for (const io::Recording* rec : {&tracked.left, &tracked.right})
+    for (const std::string& w : rec->stats.warnings)
+      if (data.warnings.size() < 20) data.warnings.push_back((rec == &tracked.left ? "left: " : "right: ") + w);
+  const std::string html = report::pair_html_report(data);
+  if (int status = write_page(a.output, html); status != 0) return status;
+  if (!a.quiet)
+    fmt::print("{} + {}: {} steps between the feet, {} constraint updates; report {} ({:.0f} kB)\n",
+               a.pair.left_path, a.pair.right_path, r.steps.size(), r.separation.updates, a.output,
+               double(html.size()) / 1024);
+  return 0;
+}
+
 int run_report(ReportArgs a) {
+  if (!a.pair.left_path.empty()) return run_report_pair(a);
   if (a.manifest.empty() == a.input.empty()) {
     print_error(a.input.empty() ? "report: give a recording, or --manifest with --id"
                                 : "report: a recording or --manifest, not both");
@@ -139,16 +192,7 @@ int run_report(ReportArgs a) {
     report::draw_truth_on_report(manifest_truth, &data);
   }
   const std::string html = report::html_report(data);
-  auto w = io::AtomicFileWriter::open(a.output);
-  if (!w) {
-    print_error(w.error().to_string());
-    return 1;
-  }
-  w.value().write(html);
-  if (io::Status st = w.value().commit(); !st) {
-    print_error(st.error().to_string());
-    return 1;
-  }
+  if (int status = write_page(a.output, html); status != 0) return status;
   if (!a.quiet)
     fmt::print("{}: {} steps, {:.2f} m; report {} ({:.0f} kB)\n", a.input, result.summary.steps,
                result.summary.distance_2d_m, a.output, double(html.size()) / 1024);
@@ -160,8 +204,12 @@ int run_report(ReportArgs a) {
 void add_report(CLI::App& app, int* status) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "report", "One self-contained HTML report of a recording: plots, 3D view, steps, summary");
-  cmd->add_option("recording", args->input, "Recording file (or --manifest with --id)");
+      "report", "One self-contained HTML report of a recording: plots, 3D view, steps, summary (or of two "
+                "feet with --left and --right)");
+  CLI::Option* recording = cmd->add_option("recording", args->input, "Recording file (or --manifest with --id)");
+  add_pair_options(cmd, &args->pair, recording,
+                   "Two feet: the left foot's recording (with --right): a report of both feet, the body and the "
+                   "steps between the feet, and each foot's own summary and gait");
   cmd->add_option("-o,--output", args->output, "HTML file to write")->required();
   cmd->add_option("--truth", args->truth,
                   "Truth to overlay and compare: simulator truth CSV or pyshoe .mat")

@@ -14,6 +14,7 @@
 #include "footnav/io/read_ahead.hpp"
 #include "footnav/io/atomic_file.hpp"
 #include "footnav/io/utc_time.hpp"
+#include "footnav/report/pair_plots.hpp"
 #include "footnav/report/plots.hpp"
 #include "json_output.hpp"
 #include "pair_outputs.hpp"
@@ -42,12 +43,7 @@ struct TrackArgs {
   bool list_settings = false;
   std::vector<std::string> sets;  ///< --set NAME=VALUE
   io::ReadOptions read;
-  std::string left_path, right_path;  ///< two feet of one walker
-  bool no_fuse = false;
-  double leg_length_m = 0;
-  double reach_m = 0;
-  double initial_separation_m = core::PairFrameSettings{}.initial_separation_m;
-  std::string clock = "auto";  ///< two feet: auto, common or gait
+  PairArgs pair;  ///< two feet of one walker
 };
 
 /// Writes what the tracker emits straight into the output files as it comes; keeps the whole
@@ -218,33 +214,9 @@ int run_track_pair(const TrackArgs& a) {
   if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options.track)) return 1;
   if (!apply_settings(a.sets, &options.track)) return 2;
   options.track.smooth = a.smooth;
-  options.fuse = !a.no_fuse;
-  options.separation.leg_length_m = core::real(a.leg_length_m);
-  options.separation.step_reach_m = core::real(a.reach_m);
-  options.frame.initial_separation_m = core::real(a.initial_separation_m);
-  options.separation.lateral_centre_m = core::real(a.initial_separation_m);
-  options.estimate_clock = a.clock == "gait" || (a.clock == "auto" && !pipeline::same_recording(a.left_path, a.right_path));
-  // A file with both feet (gaitmap) gives each foot its own sensor unless --sensor says.
-  io::ReadOptions read_left = a.read, read_right = a.read;
-  if (a.read.sensor.empty()) {
-    read_left.sensor = "left_sensor";
-    read_right.sensor = "right_sensor";
-  }
-  auto left = io::read_recording(a.left_path, read_left);
-  if (!left.ok()) {
-    print_error(left.error().to_string());
-    return 1;
-  }
-  auto right = io::read_recording(a.right_path, read_right);
-  if (!right.ok()) {
-    print_error(right.error().to_string());
-    return 1;
-  }
-  const pipeline::PairResult r = pipeline::track_pair(left.value().samples, right.value().samples, options);
-  if (!r.error.empty()) {
-    print_error(r.error);
-    return 1;
-  }
+  TrackedPair tracked;
+  if (int status = track_pair_files(a.pair, a.read, options, &tracked); status != 0) return status;
+  const pipeline::PairResult& r = tracked.result;
   if (!a.trajectory_path.empty()) {
     if (auto st = write_pair_trajectory_csv(a.trajectory_path, r); !st.ok()) {
       print_error(st.error().to_string());
@@ -260,9 +232,21 @@ int run_track_pair(const TrackArgs& a) {
   const nlohmann::json summary = pair_summary_json(r);
   if (!a.summary_path.empty()) {
     nlohmann::json doc = summary;
-    doc["input"]["left"] = a.left_path;
-    doc["input"]["right"] = a.right_path;
+    doc["input"]["left"] = a.pair.left_path;
+    doc["input"]["right"] = a.pair.right_path;
     if (auto st = write_json_file(a.summary_path, doc); !st.ok()) {
+      print_error(st.error().to_string());
+      return 1;
+    }
+  }
+  if (!a.plot_path.empty()) {
+    auto w = io::AtomicFileWriter::open(a.plot_path);
+    if (!w) {
+      print_error(w.error().to_string());
+      return 1;
+    }
+    w.value().write(report::pair_plot_document(r, a.pair.left_path + " + " + a.pair.right_path));
+    if (auto st = w.value().commit(); !st.ok()) {
       print_error(st.error().to_string());
       return 1;
     }
@@ -294,29 +278,17 @@ void add_track(CLI::App& app, int* status) {
   auto args = std::make_shared<TrackArgs>();
   CLI::App* cmd = app.add_subcommand("track", "Track a recording: trajectory, steps and summary");
   CLI::Option* recording = cmd->add_option("recording", args->input, "Recording file");
-  CLI::Option* left = cmd->add_option("--left", args->left_path,
-                                      "Two feet: the left foot's recording (with --right; -o, --steps and --summary "
-                                      "then hold both feet, the body and the steps between the feet)")
-                          ->excludes(recording);
-  CLI::Option* right = cmd->add_option("--right", args->right_path, "Two feet: the right foot's recording")->excludes(recording);
-  left->needs(right);
-  right->needs(left);
-  cmd->add_flag("--no-fuse", args->no_fuse, "Two feet: track each foot alone (only put into one frame)");
-  cmd->add_option("--leg-length", args->leg_length_m, "Two feet: the walker's leg length, m (the step reach is 1.0 x it; "
-                                                      "default: the step reach is learned from the strides)");
-  cmd->add_option("--reach", args->reach_m, "Two feet: the largest distance of the feet along the walking direction, m (overrides --leg-length)");
-  cmd->add_option("--initial-separation", args->initial_separation_m,
-                  "Two feet: the sensors' distance side by side, m, left of right: at the start and the usual one (default 0.2)");
-  cmd->add_option("--clock", args->clock,
-                  "Two feet: common (the recordings share a clock), gait (the right's offset and drift found from "
-                  "the gait) or auto (common for one file with both feet, else gait)")
-      ->check(CLI::IsMember({"auto", "common", "gait"}));
+  add_pair_options(cmd, &args->pair, recording,
+                   "Two feet: the left foot's recording (with --right; -o, --steps and --summary then hold both "
+                   "feet, the body and the steps between the feet, --plot draws both feet and their separation)");
   cmd->add_option("-o,--output", args->trajectory_path,
                   "Trajectory CSV: t_s,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,stance,step");
   cmd->add_option("--steps", args->steps_path, "Steps CSV: one row per detected step");
   cmd->add_option("--summary", args->summary_path, "Summary JSON");
   cmd->add_option("--plot", args->plot_path,
-                  "SVG plot: top view with the steps, and the height profile with the floors");
+                  "SVG plot: top view with the steps, and the height profile with the floors (two feet: both "
+                  "feet's and the body's tracks with each foot's landings, and the feet's separation against "
+                  "the step reach)");
   cmd->add_option("--geojson", args->geojson_path,
                   "GeoJSON map (RFC 7946): the track as a LineString and a Point per step; needs --origin");
   cmd->add_option("--gpx", args->gpx_path, "GPX 1.1 map: a track and a waypoint per step; needs --origin");
@@ -349,7 +321,7 @@ void add_track(CLI::App& app, int* status) {
       *status = 0;
       return;
     }
-    if (!args->left_path.empty()) {
+    if (!args->pair.left_path.empty()) {
       *status = run_track_pair(*args);
       return;
     }

@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "footnav/io/atomic_file.hpp"
+#include "footnav/report/pair_report.hpp"
 #include "json_output.hpp"
+#include "reader_options.hpp"
 
 namespace footnav::app {
 
@@ -18,27 +20,67 @@ void put_vec(io::AtomicFileWriter& w, const core::Vec3& v) {
 
 const char* foot_name(core::Foot f) { return f == core::Foot::kLeft ? "left" : "right"; }
 
-/// Mean and SD of the finite values of one step column.
-nlohmann::json column_stats(const std::vector<pipeline::PairStep>& steps, double pipeline::PairStep::*field) {
-  double sum = 0, sq = 0;
-  int n = 0;
-  for (const pipeline::PairStep& s : steps) {
-    const double v = s.*field;
-    if (!std::isfinite(v)) continue;
-    sum += v;
-    sq += v * v;
-    ++n;
-  }
+nlohmann::json column_json(const report::StepColumnStats& c) {
   nlohmann::json j;
-  j["n"] = n;
-  if (n == 0) return j;
-  const double mean = sum / n;
-  j["mean"] = mean;
-  j["sd"] = n > 1 ? std::sqrt(std::max(0.0, (sq - n * mean * mean) / (n - 1))) : 0.0;
+  j["n"] = c.n;
+  if (c.n == 0) return j;
+  j["mean"] = c.mean;
+  j["sd"] = c.sd;
   return j;
 }
 
 }  // namespace
+
+CLI::Option* add_pair_options(CLI::App* cmd, PairArgs* a, CLI::Option* recording, const std::string& left_help) {
+  CLI::Option* left = cmd->add_option("--left", a->left_path, left_help)->excludes(recording);
+  CLI::Option* right = cmd->add_option("--right", a->right_path, "Two feet: the right foot's recording")->excludes(recording);
+  left->needs(right);
+  right->needs(left);
+  cmd->add_flag("--no-fuse", a->no_fuse, "Two feet: track each foot alone (only put into one frame)");
+  cmd->add_option("--leg-length", a->leg_length_m, "Two feet: the walker's leg length, m (the step reach is 1.0 x it; "
+                                                   "default: the step reach is learned from the strides)");
+  cmd->add_option("--reach", a->reach_m, "Two feet: the largest distance of the feet along the walking direction, m (overrides --leg-length)");
+  cmd->add_option("--initial-separation", a->initial_separation_m,
+                  "Two feet: the sensors' distance side by side, m, left of right: at the start and the usual one (default 0.2)");
+  cmd->add_option("--clock", a->clock,
+                  "Two feet: common (the recordings share a clock), gait (the right's offset and drift found from "
+                  "the gait) or auto (common for one file with both feet, else gait)")
+      ->check(CLI::IsMember({"auto", "common", "gait"}));
+  return left;
+}
+
+int track_pair_files(const PairArgs& a, const io::ReadOptions& read, pipeline::PairOptions options, TrackedPair* out) {
+  options.fuse = !a.no_fuse;
+  options.separation.leg_length_m = core::real(a.leg_length_m);
+  options.separation.step_reach_m = core::real(a.reach_m);
+  options.frame.initial_separation_m = core::real(a.initial_separation_m);
+  options.separation.lateral_centre_m = core::real(a.initial_separation_m);
+  options.estimate_clock = a.clock == "gait" || (a.clock == "auto" && !pipeline::same_recording(a.left_path, a.right_path));
+  // A file with both feet (gaitmap) gives each foot its own sensor unless --sensor says.
+  io::ReadOptions read_left = read, read_right = read;
+  if (read.sensor.empty()) {
+    read_left.sensor = "left_sensor";
+    read_right.sensor = "right_sensor";
+  }
+  auto left = io::read_recording(a.left_path, read_left);
+  if (!left.ok()) {
+    print_error(left.error().to_string());
+    return 1;
+  }
+  auto right = io::read_recording(a.right_path, read_right);
+  if (!right.ok()) {
+    print_error(right.error().to_string());
+    return 1;
+  }
+  out->result = pipeline::track_pair(left.value().samples, right.value().samples, options);
+  if (!out->result.error.empty()) {
+    print_error(out->result.error);
+    return 1;
+  }
+  out->left = std::move(left.value());
+  out->right = std::move(right.value());
+  return 0;
+}
 
 io::Status write_pair_trajectory_csv(const std::string& path, const pipeline::PairResult& r) {
   auto opened = io::AtomicFileWriter::open(path);
@@ -84,40 +126,35 @@ nlohmann::json pair_summary_json(const pipeline::PairResult& r) {
   nlohmann::json j;
   j["left"] = summary_json(r.left.summary, nullptr);
   j["right"] = summary_json(r.right.summary, nullptr);
+  // The same figures as the report's pair table.
+  const report::PairFigures f = report::pair_figures(r);
   nlohmann::json& p = j["pair"];
   nlohmann::json& c = p["clock"];
-  c["estimated"] = r.clock_estimated;
-  c["offset_s"] = r.clock.offset_s;
-  c["drift"] = r.clock.drift;
-  if (r.clock_estimated) {
-    c["offset_std_s"] = r.clock.offset_std_s;
-    c["drift_std"] = r.clock.drift_std;
-    c["windows"] = r.clock.windows;
+  c["estimated"] = f.clock_estimated;
+  c["offset_s"] = f.clock_offset_s;
+  c["drift"] = f.clock_drift;
+  if (f.clock_estimated) {
+    c["offset_std_s"] = f.clock_offset_std_s;
+    c["drift_std"] = f.clock_drift_std;
+    c["windows"] = f.clock_windows;
   }
-  p["frame_ready"] = r.frame_ready;
-  if (r.frame_ready) {
-    p["frame_ready_t_s"] = r.frame_ready_t_s;
-    p["yaw_right_to_left_deg"] = r.yaw_right_to_left_rad * 180 / M_PI;
+  p["frame_ready"] = f.frame_ready;
+  if (f.frame_ready) {
+    p["frame_ready_t_s"] = f.frame_ready_t_s;
+    p["yaw_right_to_left_deg"] = f.yaw_right_to_left_deg;
   }
-  p["step_reach_m"] = r.separation.step_reach_m;
-  p["max_normalised_separation"] = r.separation.max_after;
-  p["constraint_updates"] = r.separation.updates;
-  p["constraint_rejected"] = r.separation.rejected;
-  double max_sep = 0;
-  for (double s : r.separation_m) max_sep = std::max(max_sep, s);
-  p["max_separation_m"] = max_sep;
-  p["steps"] = r.steps.size();
-  int straight = 0, crossed = 0;
-  for (const pipeline::PairStep& s : r.steps) {
-    if (!s.straight) continue;
-    ++straight;
-    crossed += s.stride_width_m < 0;
-  }
-  p["straight_steps"] = straight;
-  p["crossed_steps"] = crossed;
-  p["step_length_m"] = column_stats(r.steps, &pipeline::PairStep::step_length_m);
-  p["stride_width_m"] = column_stats(r.steps, &pipeline::PairStep::stride_width_m);
-  p["double_support_s"] = column_stats(r.steps, &pipeline::PairStep::double_support_s);
+  p["step_reach_m"] = f.step_reach_m;
+  p["max_normalised_separation"] = f.max_normalised_separation;
+  p["constraint_updates"] = f.constraint_updates;
+  p["constraint_rejected"] = f.constraint_rejected;
+  p["max_separation_m"] = f.max_separation_m;
+  p["steps"] = f.steps;
+  p["straight_steps"] = f.straight_steps;
+  p["crossed_steps"] = f.crossed_steps;
+  // Index 2: over the steps of both feet.
+  p["step_length_m"] = column_json(f.step_length_m[2]);
+  p["stride_width_m"] = column_json(f.stride_width_m[2]);
+  p["double_support_s"] = column_json(f.double_support_s[2]);
   return j;
 }
 

@@ -13,6 +13,8 @@ add_library(footnav_report
   manifest_report.cpp
   manifest_truth.cpp
   map_collector.cpp
+  pair_plots.cpp
+  pair_report.cpp
   plots.cpp
   progress_bar.cpp
   stride_display.cpp

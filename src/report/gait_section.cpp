@@ -55,8 +55,9 @@ std::string mean_sd(const pipeline::BoutSummary& walk, std::string_view name) {
                      num(p->sd * d.scale, d.digits), xml_escape(d.unit));
 }
 
-void summary_table(std::string& out, const std::vector<pipeline::BoutSummary>& bouts, double t0) {
-  out += "<div class=\"scroll\"><table id=\"gait-summary\"><thead><tr><th>bout</th><th>strides</th>"
+void summary_table(std::string& out, const std::vector<pipeline::BoutSummary>& bouts, double t0,
+                   const std::string& prefix) {
+  out += "<div class=\"scroll\"><table id=\"" + prefix + "gait-summary\"><thead><tr><th>bout</th><th>strides</th>"
          "<th>from (s)</th><th>to (s)</th><th>parameter</th><th>n</th><th>mean</th><th>SD</th>"
          "<th>CV (%)</th></tr></thead><tbody>";
   for (const pipeline::BoutSummary& b : bouts) {
@@ -75,9 +76,10 @@ void summary_table(std::string& out, const std::vector<pipeline::BoutSummary>& b
   out += "</tbody></table></div>\n";
 }
 
-void stride_table(std::string& out, const std::vector<core::MeasuredStride>& strides, double t0) {
+void stride_table(std::string& out, const std::vector<core::MeasuredStride>& strides, double t0,
+                  const std::string& prefix) {
   const std::vector<std::string_view> columns = table_columns();
-  out += "<div class=\"scroll\"><table id=\"strides\"><thead><tr>";
+  out += "<div class=\"scroll\"><table id=\"" + prefix + "strides\"><thead><tr>";
   for (std::string_view c : columns) out += header(c);
   out += "</tr></thead><tbody>";
   for (const core::MeasuredStride& s : strides) {
@@ -97,10 +99,10 @@ void stride_table(std::string& out, const std::vector<core::MeasuredStride>& str
 
 }  // namespace
 
-std::string gait_section_html(const pipeline::TrackResult& r) {
+std::string gait_section_html(const pipeline::TrackResult& r, const std::string& prefix, const std::string& title) {
   const std::vector<core::MeasuredStride>& strides = r.strides;
-  std::string out = fmt::format("\n<section id=\"gait-section\" data-strides=\"{}\">\n<h2>Gait</h2>\n",
-                                strides.size());
+  std::string out = fmt::format("\n<section id=\"{}gait-section\" data-strides=\"{}\">\n<h2>{}</h2>\n",
+                                xml_escape(prefix), strides.size(), xml_escape(title));
   if (strides.empty()) {
     out += "<p class=\"meta\">no strides found (a stride is a swing between two stances)</p></section>\n";
     return out;
@@ -115,17 +117,17 @@ std::string gait_section_html(const pipeline::TrackResult& r) {
 
   out += "<h3>Parameters over the walk</h3>\n<div class=\"gait-grid\">";
   for (std::string_view name : kOverTime)
-    out += stride_parameter_svg(strides, name, t0, 440, 200, "gait-" + std::string(name));
+    out += stride_parameter_svg(strides, name, t0, 440, 200, prefix + "gait-" + std::string(name));
   out += "</div>\n<h3>Stance and swing</h3>\n";
-  out += stance_swing_svg(strides, 900, 240, "stance-swing");
+  out += stance_swing_svg(strides, 900, 240, prefix + "stance-swing");
   out += "\n<h3>Distributions</h3>\n<div class=\"gait-grid\">";
-  out += stride_histogram_svg(strides, "stride_length_m", 440, 220, "hist-stride-length");
-  out += stride_histogram_svg(strides, "stride_time_s", 440, 220, "hist-stride-time");
+  out += stride_histogram_svg(strides, "stride_length_m", 440, 220, prefix + "hist-stride-length");
+  out += stride_histogram_svg(strides, "stride_time_s", 440, 220, prefix + "hist-stride-time");
   out += "</div>\n<h3>Mean, SD and CV per bout and over the walk</h3>\n";
-  summary_table(out, bouts, t0);
+  summary_table(out, bouts, t0, prefix);
   out += "<h3>Strides</h3>\n<p class=\"meta\">times since the first sample; the first stride of a bout has "
          "no stride or stance time (no initial contact before it)</p>\n";
-  stride_table(out, strides, t0);
+  stride_table(out, strides, t0, prefix);
   return out + "</section>\n";
 }
 

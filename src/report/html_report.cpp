@@ -65,22 +65,11 @@ bool has_paper_segments(const pipeline::Summary& s) {
   return m != nullptr && m->settings == pipeline::SettingsKind::kPaper;
 }
 
-std::string html_report(const ReportData& d) {
-  static const pipeline::TrackResult kEmpty;
-  const pipeline::TrackResult& r = d.result ? *d.result : kEmpty;
-  const pipeline::Summary& s = r.summary;
-  std::string out;
-  out.reserve(1 << 20);
-  out += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">";
-  out += "<title>" + xml_escape(d.title) + "</title><style>" + kStyle + "</style></head><body>\n";
-  out += "<h1>" + xml_escape(d.title) + "</h1>";
-  out += fmt::format("<p class=\"meta\">{} &middot; format {} &middot; method {} &middot; footnav 0.1.0</p>\n",
-                     xml_escape(d.recording_path), xml_escape(d.format), xml_escape(d.method));
-  for (const std::string& w : d.warnings) out += "<p class=\"warn\">" + xml_escape(w) + "</p>";
+std::string_view report_style() { return kStyle; }
 
-  // Summary.
-  out += "<h2>Summary</h2>";
-  out += fmt::format("<table id=\"summary\" data-steps=\"{}\"><tbody>", s.steps);
+std::string summary_table_html(const pipeline::Summary& s, bool closed_loop_truth, const std::string& id) {
+  std::string out;
+  out += fmt::format("<table id=\"{}\" data-steps=\"{}\"><tbody>", xml_escape(id), s.steps);
   out += row("samples", std::to_string(s.samples));
   out += row("duration", num(s.duration_s, 2) + " s");
   out += row("steps", std::to_string(s.steps));
@@ -88,7 +77,7 @@ std::string html_report(const ReportData& d) {
   out += row("final position (E, N, U)", num(s.final_position_m[0], 3) + ", " +
                                             num(s.final_position_m[1], 3) + ", " +
                                             num(s.final_position_m[2], 3) + " m");
-  if (reads_as_loop(s, d.closed_loop_truth)) {
+  if (reads_as_loop(s, closed_loop_truth)) {
     out += row("return error 2D / 3D", num(s.return_error_2d_m, 3) + " / " + num(s.return_error_3d_m, 3) + " m");
     if (s.distance_2d_m > 0)
       out += row("return error / distance", num(100 * s.return_error_2d_m / s.distance_2d_m, 2) + " %");
@@ -105,6 +94,25 @@ std::string html_report(const ReportData& d) {
              fmt::format("{}, {}, {}, {}, {}", f.nonfinite_samples, f.nonfinite_mag,
                          f.repeated_timestamps, f.backward_timestamps, f.gaps));
   out += "</tbody></table>\n";
+  return out;
+}
+
+std::string html_report(const ReportData& d) {
+  static const pipeline::TrackResult kEmpty;
+  const pipeline::TrackResult& r = d.result ? *d.result : kEmpty;
+  const pipeline::Summary& s = r.summary;
+  std::string out;
+  out.reserve(1 << 20);
+  out += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">";
+  out += "<title>" + xml_escape(d.title) + "</title><style>" + kStyle + "</style></head><body>\n";
+  out += "<h1>" + xml_escape(d.title) + "</h1>";
+  out += fmt::format("<p class=\"meta\">{} &middot; format {} &middot; method {} &middot; footnav 0.1.0</p>\n",
+                     xml_escape(d.recording_path), xml_escape(d.format), xml_escape(d.method));
+  for (const std::string& w : d.warnings) out += "<p class=\"warn\">" + xml_escape(w) + "</p>";
+
+  // Summary.
+  out += "<h2>Summary</h2>";
+  out += summary_table_html(s, d.closed_loop_truth, "summary");
 
   if (d.truth || !d.metrics.empty()) {
     out += "<h2>Errors against the truth</h2>";

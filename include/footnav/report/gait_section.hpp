@@ -10,7 +10,9 @@
 
 namespace footnav::report {
 
-/// The section as HTML (its <h2> included); a walk without strides gets the section saying so.
-std::string gait_section_html(const pipeline::TrackResult& result);
+/// The section as HTML (its <h2> `title` included); a walk without strides gets the section
+/// saying so. Every id in it starts with `prefix` (two feet on one page: "left-", "right-").
+std::string gait_section_html(const pipeline::TrackResult& result, const std::string& prefix = "",
+                              const std::string& title = "Gait");
 
 }  // namespace footnav::report

@@ -52,6 +52,13 @@ bool has_paper_segments(const pipeline::Summary& s);
 /// The whole page as text.
 std::string html_report(const ReportData& data);
 
+/// The summary table of one tracked walk (<table id="id" data-steps="N">): samples, duration,
+/// steps, distance, final position, return error or start-to-end distance, faults.
+std::string summary_table_html(const pipeline::Summary& s, bool closed_loop_truth, const std::string& id);
+
+/// The page's style sheet (the content of its <style>).
+std::string_view report_style();
+
 /// The JavaScript of the page (3D view and self-check), inlined at build time.
 std::string_view report_script();
 
