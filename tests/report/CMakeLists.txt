@@ -4,7 +4,7 @@ target_link_libraries(report_test PRIVATE footnav::report)
 
 # The commands through the built binary: track --plot, report, eval --html.
 footnav_add_test(report_cli_test report_cli_test.cpp)
-target_link_libraries(report_cli_test PRIVATE footnav::report)
+target_link_libraries(report_cli_test PRIVATE footnav::report nlohmann_json::nlohmann_json)
 
 # A generated report opened in headless Chromium (skips when Chromium is absent).
 footnav_add_test(report_browser_test report_browser_test.cpp)

@@ -218,4 +218,24 @@ TEST_F(ReportBrowser, ManifestReportDrawsTheFootprintsOfAnOpenWalk) {
   EXPECT_FALSE(contains(check["summary_rows"], "return error")) << check["summary_rows"];
 }
 
+TEST_F(ReportBrowser, PairReportDrawsBothFeet) {
+  const std::string data = footnav::test::data_dir();
+  if (data.empty()) GTEST_SKIP() << "shared datasets absent (set FOOTNAV_DATA)";
+  const fs::path walk = fs::path(data) / "gaitmap" / "imu_sample.csv";
+  if (!fs::exists(walk)) GTEST_SKIP() << "gaitmap walk absent: " << walk;
+  const fs::path html = dir_ / "pair.html";
+  ASSERT_EQ(sh(bin_ + " report --left " + walk.string() + " --right " + walk.string() + " -q -o " + html.string()), 0);
+  const nlohmann::json check = self_check(html);
+  ASSERT_TRUE(check.is_object());
+  EXPECT_TRUE(check["ok"].get<bool>()) << check;
+  EXPECT_GT(check["summary_steps"].get<int>(), 20) << check;
+  EXPECT_EQ(check["left_landings"].get<int>() + check["right_landings"].get<int>(), check["summary_steps"].get<int>());
+  EXPECT_EQ(check["step_rows"], check["summary_steps"]);
+  EXPECT_EQ(check["tracks"].get<int>(), 3);
+  EXPECT_EQ(check["separation_points"].get<int>(), 1);
+  EXPECT_EQ(check["step_reach_lines"].get<int>(), 1);
+  EXPECT_GT(check["left_gait_rows"].get<int>(), 10);
+  EXPECT_GT(check["right_gait_rows"].get<int>(), 10);
+}
+
 }  // namespace
