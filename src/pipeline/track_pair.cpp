@@ -20,7 +20,7 @@ class FootSink : public TrackSink {
   void step(const core::StepEvent& s) override {
     result_->steps.push_back(s);
     if (frame_->add_step(foot_, s.p_start_w, s.p_end_w)) became_ready = true;
-    constraint_->add_step(foot_, s.p_start_w, s.p_end_w, s.heading_rad, *frame_);
+    constraint_->add_step(foot_, s.p_start_w, s.p_end_w, s.heading_rad);
   }
   void stride(const core::MeasuredStride& s) override { result_->strides.push_back(s); }
   bool became_ready = false;

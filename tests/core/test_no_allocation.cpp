@@ -11,6 +11,7 @@
 #include "footnav/core/eskf/eskf_tracker.hpp"
 #include "footnav/core/gait/gait_analyzer.hpp"
 #include "footnav/core/paper/paper_tracker.hpp"
+#include "footnav/core/pair/separation_constraint.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -83,5 +84,35 @@ TEST(NoAllocation, GaitAnalyzerUpdateAllocatesNothing) {
     if (analyzer.update(s, pose)) ++strides;
   }
   EXPECT_GT(strides, 10u);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(NoAllocation, TwoFeetConstraintAllocatesNothing) {
+  EskfTracker left, right;
+  PairFrame frame;
+  SeparationConstraint constraint;
+  const long before = g_allocations.load();
+  double t = 0;
+  int applied = 0;
+  for (int i = 0; i < 20000; ++i, t += 0.005) {
+    ImuSample s;
+    s.t_s = t;
+    const bool swing = (i / 100) % 2 == 1;
+    s.accel_b = {swing ? 8.0 * std::sin(i * 0.1) : 0.0, 0.0, kStandardGravity_mps2};
+    s.gyro_b = {0.0, swing ? 4.0 : 0.0, 0.0};
+    for (EskfTracker* foot : {&left, &right}) {
+      if (foot == &right) s.accel_b.x *= 1.5;  // the right foot strides farther: the reach binds
+      const TrackerOutput out = foot->push(s);
+      if (!out.step_ended) continue;
+      const Foot which = foot == &left ? Foot::kLeft : Foot::kRight;
+      // Steps laid along x, so the frame is found whatever the synthetic motion gave.
+      const Vec3 a{real(i) * real(0.001), 0, 0}, b{real(i) * real(0.001) + real(1.2), 0, 0};
+      frame.add_step(which, a, b);
+      constraint.add_step(which, a, b, 0);
+    }
+    applied += constraint.apply(&left, &right, frame);
+  }
+  EXPECT_TRUE(frame.ready());
+  EXPECT_GT(constraint.diagnostics().updates, 0u) << applied;
   EXPECT_EQ(g_allocations.load() - before, 0);
 }

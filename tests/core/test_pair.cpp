@@ -16,7 +16,7 @@ Vec3 walk(PairFrame* frame, SeparationConstraint* c, Foot foot, Vec3 start, real
   const Vec3 step{len * std::cos(heading), len * std::sin(heading), 0};
   for (int i = 0; i < n; ++i) {
     frame->add_step(foot, start, start + step);
-    if (c != nullptr) c->add_step(foot, start, start + step, heading, *frame);
+    if (c != nullptr) c->add_step(foot, start, start + step, heading);
     start += step;
   }
   return start;

@@ -35,8 +35,7 @@ SeparationConstraint::SeparationConstraint(const SeparationSettings& settings) :
   }
 }
 
-void SeparationConstraint::add_step(Foot foot, const Vec3& p_start_w, const Vec3& p_end_w, real heading_rad,
-                                    const PairFrame& frame) {
+void SeparationConstraint::add_step(Foot foot, const Vec3& p_start_w, const Vec3& p_end_w, real heading_rad) {
   const Vec3 d = p_end_w - p_start_w;
   const real len = horizontal(d);
   strides_m_[stride_count_++ % SeparationSettings::kLearnStrides] = len;
@@ -47,7 +46,6 @@ void SeparationConstraint::add_step(Foot foot, const Vec3& p_start_w, const Vec3
     offset_sum_[int(foot)] += Vec3{std::cos(off), std::sin(off), 0};
     ++offset_count_[int(foot)];
   }
-  (void)frame;
   if (settings_.step_reach_m > 0 || settings_.leg_length_m > 0) return;
   const uint32_t n_strides =
       stride_count_ < SeparationSettings::kLearnStrides ? stride_count_ : SeparationSettings::kLearnStrides;

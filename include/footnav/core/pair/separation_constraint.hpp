@@ -56,7 +56,7 @@ class SeparationConstraint {
 
   /// Every step of either foot, in its own world, with the sensor's heading at its end: the
   /// lengths learn the reach, the directions the sensor's mounting on the foot.
-  void add_step(Foot foot, const Vec3& p_start_w, const Vec3& p_end_w, real heading_rad, const PairFrame& frame);
+  void add_step(Foot foot, const Vec3& p_start_w, const Vec3& p_end_w, real heading_rad);
 
   /// After a sample of either foot, once the frame is ready: where the feet are beyond the
   /// reach, both filters are pulled back onto it. True when it bound.
