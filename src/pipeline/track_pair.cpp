@@ -81,10 +81,6 @@ constexpr double kMinStrideM = 0.1;          ///< m: a shorter stride has no dir
 constexpr double kStraightMinCos = 0.866;    ///< strides within 30 deg of each other: walking straight
 constexpr double kMaxDoubleSupportS = 2.0;   ///< s: a longer double support is standing
 
-core::Vec3 position_at(const std::vector<core::Pose>& poses, double t) {
-  TrackAt at(poses);
-  return at(t);
-}
 
 }  // namespace
 
@@ -95,6 +91,7 @@ std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& rig
     const TrackResult& self = *feet[k];
     const TrackResult& other = *feet[1 - k];
     size_t previous = 0;  // the other foot's strides that landed before this contact
+    TrackAt other_at(other.poses);  // this foot's contacts come in time order
     for (size_t si = 0; si < self.strides.size(); ++si) {
       const core::MeasuredStride& s = self.strides[si];
       PairStep p;
@@ -135,7 +132,7 @@ std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& rig
       // The other foot stands while this one lands: the vector between them, along the
       // walking direction and across it.
       if (len > kMinStrideM) {
-        const core::Vec3 rel = s.events.p_end_w - position_at(other.poses, s.events.t_ic_s);
+        const core::Vec3 rel = s.events.p_end_w - other_at(s.events.t_ic_s);
         p.step_length_m = rel.x * ux + rel.y * uy;
         // Across, to the left: the left foot lands left of the right one.
         const double leftward = -rel.x * uy + rel.y * ux;

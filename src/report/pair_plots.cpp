@@ -88,18 +88,7 @@ std::string pair_top_view_svg(const pipeline::PairResult& r, double w, double h,
         R"(<circle class="start-marker" cx="{}" cy="{}" r="6" fill="#2a2" stroke="#fff" stroke-width="1.5"><title>start</title></circle>)",
         num(f.px(s.x)), num(f.py(s.y)));
   }
-  // Scale bar (bottom left) and north arrow (top right), as the single foot's top view.
-  const double bar_m = nice_length(f.width / scale / 4);
-  const double bx = f.left + 12, by = f.top + f.height - 14;
-  out += fmt::format(
-      R"(<g class="scale-bar"><rect x="{}" y="{}" width="{}" height="5" fill="#222"/>)"
-      R"(<text x="{}" y="{}" font-size="11" text-anchor="middle">{} m</text></g>)",
-      num(bx), num(by), num(bar_m * scale), num(bx + bar_m * scale / 2), num(by - 4), num(bar_m, 3));
-  const double nx = f.left + f.width - 20, ny = f.top + 10;
-  out += fmt::format(
-      R"(<g class="north"><path d="M{},{} l-6,16 l6,-4 l6,4 z" fill="#222"/>)"
-      R"(<text x="{}" y="{}" font-size="11" text-anchor="middle">N</text></g>)",
-      num(nx), num(ny + 2), num(nx), num(ny + 30));
+  scale_bar_and_north(out, f, scale);
   legend(out, f.left, 16,
          {{"left foot", fmt::format(R"(stroke="{}" stroke-width="2")", kLeftColour)},
           {"right foot", fmt::format(R"(stroke="{}" stroke-width="2")", kRightColour)},

@@ -131,18 +131,7 @@ std::string top_view_svg(const pipeline::TrackResult& result, const eval::Trajec
         num(f.px(e.x) - 5), num(f.py(e.y) - 5));
   }
   if (o.axes) {
-    // Scale bar (bottom left, inside the frame) and north arrow (top right).
-    const double bar_m = nice_length(f.width / scale / 4);
-    const double bx = f.left + 12, by = f.top + f.height - 14;
-    out += fmt::format(
-        R"(<g class="scale-bar"><rect x="{}" y="{}" width="{}" height="5" fill="#222"/>)"
-        R"(<text x="{}" y="{}" font-size="11" text-anchor="middle">{} m</text></g>)",
-        num(bx), num(by), num(bar_m * scale), num(bx + bar_m * scale / 2), num(by - 4), num(bar_m, 3));
-    const double nx = f.left + f.width - 20, ny = f.top + 10;
-    out += fmt::format(
-        R"(<g class="north"><path d="M{},{} l-6,16 l6,-4 l6,4 z" fill="#222"/>)"
-        R"(<text x="{}" y="{}" font-size="11" text-anchor="middle">N</text></g>)",
-        num(nx), num(ny + 2), num(nx), num(ny + 30));
+    scale_bar_and_north(out, f, scale);
     std::vector<std::pair<std::string, std::string>> items{
         {"track", R"(stroke="#1f5fbf" stroke-width="2")"}};
     if (truth) items.push_back({"truth", R"(stroke="#888" stroke-width="2" stroke-dasharray="5 3")"});

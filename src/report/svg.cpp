@@ -159,6 +159,20 @@ void append_series(std::string& out, const PlotFrame& f, const std::vector<doubl
   append_path(out, all, attrs);
 }
 
+void scale_bar_and_north(std::string& out, const PlotFrame& f, double scale) {
+  const double bar_m = nice_length(f.width / scale / 4);
+  const double bx = f.left + 12, by = f.top + f.height - 14;
+  out += fmt::format(
+      R"(<g class="scale-bar"><rect x="{}" y="{}" width="{}" height="5" fill="#222"/>)"
+      R"(<text x="{}" y="{}" font-size="11" text-anchor="middle">{} m</text></g>)",
+      num(bx), num(by), num(bar_m * scale), num(bx + bar_m * scale / 2), num(by - 4), num(bar_m, 3));
+  const double nx = f.left + f.width - 20, ny = f.top + 10;
+  out += fmt::format(
+      R"(<g class="north"><path d="M{},{} l-6,16 l6,-4 l6,4 z" fill="#222"/>)"
+      R"(<text x="{}" y="{}" font-size="11" text-anchor="middle">N</text></g>)",
+      num(nx), num(ny + 2), num(nx), num(ny + 30));
+}
+
 void legend(std::string& out, double x, double y,
             const std::vector<std::pair<std::string, std::string>>& items) {
   out += R"(<g class="legend" font-size="11">)";

@@ -52,6 +52,10 @@ void append_series(std::string& out, const PlotFrame& f, const std::vector<doubl
 void legend(std::string& out, double x, double y,
             const std::vector<std::pair<std::string, std::string>>& items);
 
+/// A top view's scale bar (bottom left, inside the frame) and north arrow (top right), for a
+/// view of `scale` px per metre.
+void scale_bar_and_north(std::string& out, const PlotFrame& f, double scale);
+
 /// `points` as one <path> with attributes `attrs`; a non-finite point breaks the line.
 void append_path(std::string& out, const std::vector<Point2>& points_px, std::string_view attrs);
 
