@@ -193,6 +193,35 @@ TEST(EskfTracker, HeadingRateUpdateEstimatesTheVerticalGyroBiasInStance) {
   EXPECT_LT(yaw_abs[1], 0.25 * yaw_abs[0]);  // held once the bias is estimated
 }
 
+TEST(EskfTracker, StillRateGateKeepsAStancePivotOutOfTheGyroBias) {
+  // A standing foot with a vertical gyro bias of 0.004 rad/s that pivots slowly about the
+  // vertical (0.06 rad/s, 1 s in every 3 s) without leaving its stance: the pivot is rotation,
+  // not bias. The ZARU on every stance sample takes part of it as bias; gated to the samples
+  // below 0.03 rad/s it finds the bias alone.
+  const double dt = 0.01, bias_z = 0.004, pivot_rad_s = 0.06;
+  double bias_found[2] = {0, 0};
+  uint64_t pivot_samples_in_stance = 0;
+  for (int gated = 0; gated < 2; ++gated) {
+    EskfTrackerSettings st;
+    st.use_zaru = true;
+    st.still_rate_max_rad_s = gated ? real(0.03) : real(0);
+    EskfTracker tracker(st);
+    for (int i = 0; i < 6000; ++i) {
+      ImuSample s;
+      s.t_s = i * dt;
+      s.accel_b = {0, 0, kStandardGravity_mps2};
+      const bool pivot = i >= 100 && std::fmod(s.t_s, 3.0) < 1.0;
+      s.gyro_b = {0, 0, real(i < 100 ? 0.0 : bias_z + (pivot ? pivot_rad_s : 0.0))};
+      tracker.push(s);
+      if (pivot && !gated && tracker.in_stance()) ++pivot_samples_in_stance;
+    }
+    bias_found[gated] = double(tracker.filter().gyro_bias_b().z);
+  }
+  EXPECT_GT(pivot_samples_in_stance, 1500u);        // the pivot is stance to the detector
+  EXPECT_GT(bias_found[0], bias_z + 0.005);          // ungated: the pivot leaks into the bias
+  EXPECT_NEAR(bias_found[1], bias_z, 0.2 * bias_z);  // gated: the bias alone
+}
+
 // A foot that moves where it stands: 0.8 s of motion integrating to 10 cm while it turns at
 // 1 rad/s at most (a stepping foot reaches 2.4 rad/s and more). The detector calls the swing in
 // place and the tracker holds the foot; the same motion at a stepping rate moves it.

@@ -121,6 +121,7 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("use_yaw_rate_update", s.use_yaw_rate_update);
   v("yaw_rate_std_rad_s", s.yaw_rate_std_rad_s);
   v("yaw_rate_gate", s.yaw_rate_gate);
+  v("still_rate_max_rad_s", s.still_rate_max_rad_s);
   v("use_magnetometer", s.use_magnetometer);
   v("mag_heading_std_rad", s.mag.heading_std_rad);
   v("mag_min_stance_s", s.mag.min_stance_s);

@@ -97,12 +97,16 @@ void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s,
       ++faults_.attitude_resets;
     }
   }
-  if (st.use_zaru) {
+  // A foot that is truly still: its rate is the gyro's bias (the heel-to-toe roll and a turn's
+  // pivot are not).
+  const real rate_sq = (s.gyro_b - filter_.gyro_bias_b()).squared_norm();
+  const bool still = !(st.still_rate_max_rad_s > 0) || rate_sq < st.still_rate_max_rad_s * st.still_rate_max_rad_s;
+  if (st.use_zaru && still) {
     const real vw = st.zaru_rate_std_rad_s * st.zaru_rate_std_rad_s * scale;
     if (!filter_.update_block(kEskfBg, s.gyro_b - filter_.gyro_bias_b(), {vw, vw, vw}))
       ++faults_.rejected_updates;
   }
-  if (st.use_yaw_rate_update && zd.statistic < st.yaw_rate_gate * zd.threshold) {
+  if (st.use_yaw_rate_update && still && zd.statistic < st.yaw_rate_gate * zd.threshold) {
     // z = 0 = (R (gyro - bg))_z. With R_true = Exp(dtheta) R: d/d dtheta = [u_y, -u_x, 0]
     // (u = R w), d/d dbg = -(row z of R).
     const Mat3 r = filter_.q_b_to_w().to_matrix();
