@@ -132,6 +132,13 @@ std::unique_ptr<MethodTracker> make_eskf_compass(const TrackOptions& o) {
   return std::make_unique<EskfMethod>(s);
 }
 
+std::unique_ptr<MethodTracker> make_eskf_contact(const TrackOptions& o) {
+  core::EskfTrackerSettings s = eskf_settings(o);
+  s.use_rolling_contact = true;
+  s.use_yaw_rate_update = true;
+  return std::make_unique<EskfMethod>(s);
+}
+
 using S = core::ZeroVelocityStatistic;
 const std::vector<MethodInfo> kMethods = {
     {"eskf", "zero-velocity-aided error-state Kalman filter, adaptive SHOE stance (causal)", SettingsKind::kEskf,
@@ -142,6 +149,10 @@ const std::vector<MethodInfo> kMethods = {
      "the ESKF with compass heading updates in steady, undisturbed stances, calibrated from the walk "
      "unless --mag-cal is given",
      SettingsKind::kEskf, false, make_eskf_compass},
+    {"eskf-contact",
+     "the ESKF with the zero-velocity update on the foot's rolling contact and the still foot's "
+     "vertical rate as gyro bias (heading without a compass)",
+     SettingsKind::kEskf, false, make_eskf_contact},
     {"paper-adaptive", "the paper's chain with the adaptive stance detector instead of Eq. (9-11)",
      SettingsKind::kPaper, false, make_paper_adaptive},
     {"paper", "Zheng & Peng (2016) as published: AHRS, heading fusion, C1||C2 gait, Eq. (12, 13)",

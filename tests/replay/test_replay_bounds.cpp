@@ -119,5 +119,30 @@ TEST(ReplayBounds, PaperAdaptiveHoldsTheBoundsItMeets) {
   expect_every_stride_and_stair(t);
 }
 
+TEST(ReplayBounds, EskfContactHoldsTheFootprintBoundsItMeets) {
+  Table t;
+  if (!run("eskf-contact", &t)) GTEST_SKIP() << "no manifest.json in FOOTNAV_DATA (" << footnav::test::data_dir() << ")";
+  // The heading's footprint bounds (0.15 m on 17 and 34, 0.25 m on 18 and 33): measured 0.084,
+  // 0.143, 0.094 and 0.166 m; 31 (0.334 m) is short of its 0.15. microstrain-22, 1.140 m with
+  // eskf, measured 0.157 m: held below 0.25.
+  expect_at_most(t, "microstrain-17", "footprint_rmse_m", 0.15);
+  expect_at_most(t, "microstrain-34", "footprint_rmse_m", 0.15);
+  expect_at_most(t, "microstrain-18", "footprint_rmse_m", 0.25);
+  expect_at_most(t, "microstrain-33", "footprint_rmse_m", 0.25);
+  expect_at_most(t, "microstrain-22", "footprint_rmse_m", 0.25);
+  // The strides keep their length: MicroStrain ratios 0.984 to 1.003 (eskf 0.962 to 0.980).
+  for (const char* id : {"microstrain-17", "microstrain-18", "microstrain-22", "microstrain-33", "microstrain-34"}) {
+    const double r = metric(t, id, "stride_length_ratio");
+    EXPECT_TRUE(std::fabs(r - 1) <= 0.01) << id << " stride_length_ratio " << r;
+  }
+  for (const char* id : {"vicon-2017-11-22-11-22-03", "vicon-2017-11-22-11-50-42", "vicon-2017-11-27-11-11-24",
+                         "vicon-2018-02-09-11-16-53"})
+    expect_at_most(t, id, "armse_2d_m", 0.10);
+  // What it costs, held from getting worse: the x-io loops (0.54 / 0.29 %, eskf 0.13 / 0.16 %).
+  expect_at_most(t, "xio-long-walk", "return_error_pct", 0.6);
+  expect_at_most(t, "xio-short-walk", "return_error_pct", 0.35);
+  expect_every_stride_and_stair(t);
+}
+
 }  // namespace
 }  // namespace footnav::eval

@@ -38,9 +38,9 @@ struct EskfTrackerSettings {
   bool use_zaru = false;                     ///< zero angular rate update in stance (off: the foot rolls heel to toe)
   real zaru_rate_std_rad_s = real(0.02);     ///< rad/s per sample at reference_dt_s: stance micro-rotation
   bool use_yaw_rate_update = false;          ///< world-vertical rate = 0 in stance (off: the foot pivots in turns)
-  real yaw_rate_std_rad_s = real(0.05);      ///< rad/s per sample at reference_dt_s
+  real yaw_rate_std_rad_s = real(0.02);      ///< rad/s per sample at reference_dt_s
   real yaw_rate_gate = real(0.1);            ///< only where T < gate * threshold (mid-stance, no pivot)
-  real still_rate_max_rad_s = real(0);       ///< ZARU and heading rate only where |gyro - bg| is below this (0: every sample; docs/eskf.md)
+  real still_rate_max_rad_s = real(0.02);    ///< ZARU and heading rate only where |gyro - bg| is below this (0: every stance sample; docs/eskf.md)
   bool use_magnetometer = false;             ///< compass heading updates in steady, undisturbed stances (mag_heading.hpp)
   MagHeadingSettings mag;                    ///< when a stance's field is trusted
   bool has_mag_calibration = false;          ///< mag_calibration given; else calibrated from the walk
