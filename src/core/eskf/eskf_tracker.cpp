@@ -98,13 +98,17 @@ void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s,
     }
   }
   // A foot that is truly still: its rate is the gyro's bias (the heel-to-toe roll and a turn's
-  // pivot are not).
-  const real rate_sq = (s.gyro_b - filter_.gyro_bias_b()).squared_norm();
-  const bool still = !(st.still_rate_max_rad_s > 0) || rate_sq < st.still_rate_max_rad_s * st.still_rate_max_rad_s;
+  // pivot are not). Worked out only for the rate updates, which are off by default.
+  bool still = false;
+  Vec3 rate_b;
+  if (st.use_zaru || st.use_yaw_rate_update) {
+    rate_b = s.gyro_b - filter_.gyro_bias_b();
+    const real max = st.still_rate_max_rad_s;
+    still = !(max > 0) || rate_b.squared_norm() < max * max;
+  }
   if (st.use_zaru && still) {
     const real vw = st.zaru_rate_std_rad_s * st.zaru_rate_std_rad_s * scale;
-    if (!filter_.update_block(kEskfBg, s.gyro_b - filter_.gyro_bias_b(), {vw, vw, vw}))
-      ++faults_.rejected_updates;
+    if (!filter_.update_block(kEskfBg, rate_b, {vw, vw, vw})) ++faults_.rejected_updates;
   }
   if (st.use_yaw_rate_update && still && zd.statistic < st.yaw_rate_gate * zd.threshold) {
     // z = 0 = (R (gyro - bg))_z. With R_true = Exp(dtheta) R: d/d dtheta = [u_y, -u_x, 0]
