@@ -40,6 +40,7 @@ struct EvalArgs {
   std::string html;
   unsigned jobs = 0;
   bool pairs = false;  ///< each recording with a partner tracked with it (two feet)
+  std::vector<std::string> only;     ///< --only: ids starting with one of these (empty: all)
 };
 
 bool write_atomic(const std::string& path, const std::string& text) {
@@ -200,6 +201,18 @@ int run_manifest(const EvalArgs& args) {
     fmt::print(stderr, "footnav eval: {}\n", m.error);
     return 1;
   }
+  if (!args.only.empty()) {
+    std::vector<eval::RecordingEntry>& all = m.value.recordings;
+    const auto kept = [&](const eval::RecordingEntry& e) {
+      return std::any_of(args.only.begin(), args.only.end(),
+                         [&](const std::string& p) { return e.id.compare(0, p.size(), p) == 0; });
+    };
+    all.erase(std::remove_if(all.begin(), all.end(), [&](const auto& e) { return !kept(e); }), all.end());
+    if (all.empty()) {
+      print_error("eval --only: no recording of " + args.manifest + " has an id starting with one of those");
+      return 2;
+    }
+  }
   if (!args.compare.empty()) return run_comparison(args, m.value);
   EvalArgs a = args;
   if (a.smooth && a.method == "eskf") a.method = "eskf-smooth";
@@ -259,6 +272,9 @@ void add_eval(CLI::App& app, int* status) {
   sub->add_flag("--pairs", args->pairs,
                 "With --manifest: every recording with a `partner` (the other foot) tracked with it, its "
                 "metrics its foot's in the fused solution");
+  sub->add_option("--only", args->only,
+                  "With --manifest: only the recordings whose id starts with one of these (e.g. vicon-,openshoe-)")
+      ->delimiter(',');
   sub->add_option("--jobs", args->jobs, "Recordings in parallel (0: one per core)")
       ->capture_default_str();
   sub->callback([args, status] {

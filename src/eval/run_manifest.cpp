@@ -11,6 +11,7 @@
 
 #include "footnav/eval/detected_gait_events.hpp"
 #include "footnav/eval/evaluate.hpp"
+#include "footnav/eval/truth_files.hpp"
 #include "footnav/io/read_recording.hpp"
 #include "footnav/pipeline/track.hpp"
 
@@ -38,7 +39,23 @@ RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeli
     out.error = recording.path.string() + ": no samples";
     return out;
   }
-  return result_of_tracked(recording, samples, pipeline::track(samples, options));
+  if (options.stance != pipeline::StanceSource::kLabels) {
+    return result_of_tracked(recording, samples, pipeline::track(samples, options));
+  }
+  // The ceiling of any detector: the trial's stored stance through the same filter.
+  Result<std::vector<uint8_t>> labels = read_pyshoe_stance_labels(recording.path);
+  if (!labels) {
+    out.error = "stance=labels: " + labels.error;
+    return out;
+  }
+  if (labels.value.size() != samples.size()) {
+    out.error = recording.path.string() + ": stance=labels: " + std::to_string(labels.value.size()) +
+                " labels for " + std::to_string(samples.size()) + " samples, expected one per sample";
+    return out;
+  }
+  pipeline::TrackOptions with_labels = options;
+  with_labels.stance_labels = std::make_shared<const std::vector<uint8_t>>(std::move(labels.value));
+  return result_of_tracked(recording, samples, pipeline::track(samples, with_labels));
 }
 
 namespace {
@@ -147,7 +164,7 @@ ManifestResults run_manifest_with(
       try {
         results.recordings[i] = evaluate(entry);
       } catch (const std::exception& e) {  // e.g. out of memory: this recording fails, not the run
-        results.recordings[i] = RecordingResult{entry.id, {}, std::string("failed: ") + e.what(), {}};
+        results.recordings[i] = RecordingResult{entry.id, {}, std::string("failed: ") + e.what(), {}, {}};
       }
       if (results.recordings[i].id.empty()) results.recordings[i].id = entry.id;
     }

@@ -70,8 +70,10 @@ double heading_since(const core::Quat& q_start, const core::Quat& q_now) {
 class EskfMethod final : public CoreMethod<core::EskfTracker> {
  public:
   using CoreMethod::CoreMethod;
+  void set_stance_labels(std::shared_ptr<const std::vector<uint8_t>> labels) { labels_ = std::move(labels); }
   core::TrackerOutput push(const core::ImuSample& s) override {
-    core::TrackerOutput out = t_.push(s);
+    const uint64_t k = t_.samples();
+    core::TrackerOutput out = labels_ ? t_.push(s, k < labels_->size() && (*labels_)[k] != 0) : t_.push(s);
     if (!has_start_ && t_.diagnostics().common.initialised) {
       q_start_ = t_.filter().q_b_to_w();
       has_start_ = true;
@@ -98,6 +100,7 @@ class EskfMethod final : public CoreMethod<core::EskfTracker> {
  private:
   core::Quat q_start_;
   bool has_start_ = false;
+  std::shared_ptr<const std::vector<uint8_t>> labels_;  ///< the stance from outside, or null
 };
 
 std::unique_ptr<MethodTracker> make_paper(const TrackOptions& o) {
@@ -118,7 +121,11 @@ core::EskfTrackerSettings eskf_settings(const TrackOptions& o) {
   return s;
 }
 
-std::unique_ptr<MethodTracker> make_eskf(const TrackOptions& o) { return std::make_unique<EskfMethod>(eskf_settings(o)); }
+std::unique_ptr<MethodTracker> make_eskf(const TrackOptions& o) {
+  auto m = std::make_unique<EskfMethod>(eskf_settings(o));
+  if (o.stance == StanceSource::kLabels) m->set_stance_labels(o.stance_labels);
+  return m;
+}
 
 const std::vector<MethodInfo> kMethods = {
     {"eskf",

@@ -96,6 +96,12 @@ std::string set_assignment(const std::string& name_value, TrackOptions* options)
 std::string set_field(const std::string& name, const std::string& value, TrackOptions* options) {
   const MethodInfo* m = find_method(options->method);
   if (m == nullptr) return "unknown method \"" + options->method + "\"";
+  if (name == "stance") {
+    if (value == "detector") options->stance = StanceSource::kDetector;
+    else if (value == "labels") options->stance = StanceSource::kLabels;
+    else return "--set stance=" + value + ": expected detector or labels";
+    return "";
+  }
   TextSetter setter{name, value, false, {}};
   if (m->settings == SettingsKind::kEskf)
     visit(options->eskf, setter);

@@ -165,6 +165,16 @@ StreamTracker::StreamTracker(const TrackOptions& options, TrackSink* sink) : imp
     m.error = method_error(options.method);
     return;
   }
+  if (options.stance == StanceSource::kLabels) {
+    if (method->settings != SettingsKind::kEskf) {
+      m.error = "stance=labels: only the ESKF methods take their stance from outside, not " + options.method;
+      return;
+    }
+    if (!options.stance_labels) {
+      m.error = "stance=labels: no stored stance labels (footnav eval reads them from pyshoe's Vicon trials)";
+      return;
+    }
+  }
   m.tracker = method->make(options);
   m.smooth = method->offline || (options.smooth && m.tracker->filter() != nullptr);
   if (options.gait) m.gait = std::make_unique<core::GaitAnalyzer>(options.gait_settings);

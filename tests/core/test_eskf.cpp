@@ -225,33 +225,64 @@ TEST(EskfTracker, StillRateGateKeepsAStancePivotOutOfTheGyroBias) {
 // A foot that moves where it stands: 0.8 s of motion integrating to 10 cm while it turns at
 // 1 rad/s at most (a stepping foot reaches 2.4 rad/s and more). The detector calls the swing in
 // place and the tracker holds the foot; the same motion at a stepping rate moves it.
+TEST(EskfTracker, AGivenStanceTakesTheDetectorsPlace) {
+  const auto sim = footnav::sim::simulate("rectangle", 3, 100);
+  ASSERT_TRUE(sim.ok()) << sim.error;
+  EskfTracker by_detector, given_same, given_still;
+  uint64_t differ = 0;
+  for (const ImuSample& s : sim.simulation.samples) {
+    const Pose a = by_detector.push(s).pose;
+    // The detector's own verdict, given from outside: the same filter, bit for bit.
+    const Pose b = given_same.push(s, a.stance).pose;
+    ASSERT_EQ(a.p_w.x, b.p_w.x);
+    ASSERT_EQ(a.p_w.y, b.p_w.y);
+    ASSERT_EQ(a.stance, b.stance);
+    // A foot said to stand all along takes no step, whatever the detector sees.
+    given_still.push(s, true);
+    differ += a.stance ? 0 : 1;
+  }
+  EXPECT_GT(differ, 100u);
+  EXPECT_GT(by_detector.steps(), 10u);
+  EXPECT_EQ(given_same.steps(), by_detector.steps());
+  EXPECT_EQ(given_still.steps(), 0u);
+}
+
 TEST(EskfTracker, SwingInPlaceHoldsTheFootAndIsNoStep) {
-  for (double rate : {1.0, 3.0}) {
+  // A foot that rolls about x (at `rate` at most) while it moves `net` forward; the specific
+  // force turns with it. Slow and short: a swing in place, held. Fast, or slow but far: a step.
+  struct Case {
+    double rate, net;
+    bool held;
+  };
+  for (const Case c : {Case{1.0, 0.10, true}, Case{3.0, 0.10, false}, Case{1.0, 0.40, false}}) {
     EskfTracker tracker;
-    const double dt = 0.005, duration = 0.8, net = 0.10;
+    const double dt = 0.005, duration = 0.8;
     const int T = int(duration / dt + 0.5);
     Pose last;
     int i = 0;
-    auto push = [&](const Vec3& accel_b, const Vec3& gyro_b) {
+    double roll = 0;
+    auto push = [&](double accel_x, double rate_x) {
       ImuSample s;
       s.t_s = i++ * dt;
-      s.accel_b = accel_b + Vec3{0, 0, real(0.01 * std::sin(i * 1.3))};
-      s.gyro_b = gyro_b + Vec3{real(0.001 * std::cos(i * 0.7)), 0, 0};
+      roll += rate_x * dt;
+      const double g = kStandardGravity_mps2;
+      s.accel_b = Vec3{real(accel_x), real(g * std::sin(roll)), real(g * std::cos(roll) + 0.01 * std::sin(i * 1.3))};
+      s.gyro_b = Vec3{real(rate_x + 0.001 * std::cos(i * 0.7)), 0, 0};
       last = tracker.push(s).pose;
     };
-    for (int k = 0; k < 400; ++k) push({0, 0, kStandardGravity_mps2}, {});
+    for (int k = 0; k < 400; ++k) push(0, 0);
     for (int k = 0; k < T; ++k)
-      push({real(net * 2 * kPi / (duration * duration) * std::sin(2 * kPi * k / T)), 0, kStandardGravity_mps2},
-           {real(k < T / 2 ? rate : -rate), 0, 0});
-    for (int k = 0; k < 200; ++k) push({0, 0, kStandardGravity_mps2}, {});
-    if (rate < 2) {
+      push(c.net * 2 * kPi / (duration * duration) * std::sin(2 * kPi * k / T), k < T / 2 ? c.rate : -c.rate);
+    for (int k = 0; k < 200; ++k) push(0, 0);
+    SCOPED_TRACE(::testing::Message() << "rate " << c.rate << " rad/s, net " << c.net << " m");
+    if (c.held) {
       EXPECT_EQ(tracker.diagnostics().common.in_place_swings, 1u);
       EXPECT_EQ(tracker.steps(), 0u);
       EXPECT_LT(Vec3(last.p_w.x, last.p_w.y, 0).norm(), 0.01);
     } else {
       EXPECT_EQ(tracker.diagnostics().common.in_place_swings, 0u);
       EXPECT_EQ(tracker.steps(), 1u);
-      EXPECT_GT(last.p_w.x, 0.05);
+      EXPECT_NEAR(last.p_w.x, c.net, 0.3 * c.net);
     }
   }
 }

@@ -7,6 +7,8 @@
 
 #include "data_dir.hpp"
 #include "footnav/eval/run_manifest.hpp"
+#include "footnav/pipeline/settings_fields.hpp"
+#include "footnav/pipeline/track.hpp"
 
 namespace footnav::eval {
 namespace {
@@ -37,6 +39,38 @@ TEST(ManifestRun, EveryRealRecordingRuns) {
       EXPECT_TRUE(std::isfinite(v)) << rec.id << " " << name;
     }
   }
+}
+
+
+// The ceiling of a detector: a run's stored stance labels through the ESKF. The labels ZUPTed on
+// every stance sample beat the detector on this run, which misses its short stances (the
+// labels' own figure with pyshoe's filter is 0.136 m).
+TEST(ManifestRun, StoredStanceLabelsTakeTheDetectorsPlace) {
+  if (!testing::have_data()) GTEST_SKIP() << "FOOTNAV_DATA has no manifest.json: set FOOTNAV_DATA";
+  const auto m = read_manifest(testing::data_dir() / "manifest.json");
+  ASSERT_TRUE(m.ok()) << m.error;
+  const RecordingEntry* run = find_recording(m.value, "vicon-2017-11-27-11-18-11");
+  ASSERT_NE(run, nullptr);
+  pipeline::TrackOptions detector;
+  pipeline::TrackOptions labels;
+  ASSERT_EQ(pipeline::set_assignment("stance=labels", &labels), "");
+  ASSERT_EQ(pipeline::set_assignment("zupt_threshold_ratio=1e9", &labels), "");
+  const RecordingResult a = evaluate_recording(*run, detector);
+  const RecordingResult b = evaluate_recording(*run, labels);
+  ASSERT_TRUE(a.ok()) << a.error;
+  ASSERT_TRUE(b.ok()) << b.error;
+  const double armse_detector = *find_metric(a.metrics, "armse_2d_m");
+  const double armse_labels = *find_metric(b.metrics, "armse_2d_m");
+  EXPECT_LT(armse_labels, 0.7 * armse_detector);
+  EXPECT_LT(armse_labels, *find_metric(b.metrics, "pyshoe_best_armse_m"));
+
+  // A recording without stored labels fails with a message, it is not tracked by the detector.
+  const RecordingEntry* loop = find_recording(m.value, "openshoe-34");
+  ASSERT_NE(loop, nullptr);
+  const RecordingResult c = evaluate_recording(*loop, labels);
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.error.find("stance=labels"), std::string::npos) << c.error;
+  EXPECT_EQ(pipeline::set_assignment("stance=oracle", &labels), "--set stance=oracle: expected detector or labels");
 }
 
 }  // namespace

@@ -147,6 +147,7 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("level_height_std_m", s.level_height_std_m);
   v("min_step_length_m", s.min_step_length_m);
   v("in_place_position_std_m", s.in_place_position_std_m);
+  v("in_place_max_displacement_m", s.in_place_max_displacement_m);
   v("relevel_velocity_mps", s.relevel_velocity_mps);
   v("relevel_after_s", s.relevel_after_s);
   v("init_duration_s", s.init_duration_s);

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,12 @@
 
 namespace footnav::pipeline {
 
+/// Where an ESKF method's stance comes from.
+enum class StanceSource : uint8_t {
+  kDetector,  ///< its zero-velocity detector (the only source when tracking)
+  kLabels,    ///< a trial's stored labels, one per sample (eval: the ceiling of any detector)
+};
+
 /// How to track: a method of methods.hpp by name, and the settings of every kind.
 struct TrackOptions {
   std::string method = default_method();   ///< one of method_names()
@@ -30,6 +37,9 @@ struct TrackOptions {
   bool record_diagnostics = false;         ///< fill TrackResult::diagnostics (plots, reports)
   bool gait = false;                       ///< analyse every stride (core::GaitAnalyzer) on the final poses
   core::GaitSettings gait_settings;
+  StanceSource stance = StanceSource::kDetector;  ///< `--set stance=detector|labels`
+  /// With StanceSource::kLabels: 1 where the foot stands, one per sample (eval fills it).
+  std::shared_ptr<const std::vector<uint8_t>> stance_labels;
   /// Called now and then with (samples done, samples in all), e.g. for a progress bar.
   std::function<void(uint64_t, uint64_t)> progress;
 };

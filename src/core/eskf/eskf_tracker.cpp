@@ -221,7 +221,11 @@ void EskfTracker::mag_stance_end(double t_s) {
   }
 }
 
-TrackerOutput EskfTracker::push(const ImuSample& in) {
+TrackerOutput EskfTracker::push(const ImuSample& in) { return push_stance(in, nullptr); }
+
+TrackerOutput EskfTracker::push(const ImuSample& in, bool stance) { return push_stance(in, &stance); }
+
+TrackerOutput EskfTracker::push_stance(const ImuSample& in, const bool* given_stance) {
   TrackerOutput out;
   const uint64_t index = samples_++;
   const GatedSample g = gate_.check(in, &faults_);
@@ -236,7 +240,8 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
   }
   const real dt = g.first ? settings_.reference_dt_s : g.dt_s;  // the first sample only feeds the detector
 
-  const bool stance = detector_.update(s.accel_b, s.gyro_b, dt);
+  const bool detected = detector_.update(s.accel_b, s.gyro_b, dt);
+  const bool stance = given_stance != nullptr ? *given_stance : detected;
   const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   diag_.detector = zd;
 
@@ -315,8 +320,10 @@ TrackerOutput EskfTracker::push(const ImuSample& in) {
     if (in_swing_) {
       in_swing_ = false;
       const Vec3 moved = filter_.p_w() - swing_start_w_;
-      const bool too_short = std::sqrt(moved.x * moved.x + moved.y * moved.y) < settings_.min_step_length_m;
-      if (zd.in_place_swing) {
+      const real moved_2d = std::sqrt(moved.x * moved.x + moved.y * moved.y);
+      const bool too_short = moved_2d < settings_.min_step_length_m;
+      const real hold_max = settings_.in_place_max_displacement_m;
+      if (zd.in_place_swing && !(hold_max > 0 && moved_2d >= hold_max)) {
         // The foot did not step: it is where the swing began.
         ++diag_.common.in_place_swings;
         const real vp = settings_.in_place_position_std_m * settings_.in_place_position_std_m;

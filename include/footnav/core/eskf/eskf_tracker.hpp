@@ -55,6 +55,7 @@ struct EskfTrackerSettings {
   real level_height_std_m = real(0.01);      ///< m per sample at reference_dt_s
   real min_step_length_m = real(0);          ///< m: a swing moving the foot less (horizontally) is not a step
   real in_place_position_std_m = real(0.01); ///< m: sigma of the zero-displacement update after a swing in place
+  real in_place_max_displacement_m = real(0.2);  ///< m: a swing in place that integrated this far is a step after all (0: no limit)
   real relevel_velocity_mps = real(0.05);    ///< m/s: ZUPTs finding the foot faster than this ...
   real relevel_after_s = real(1.0);          ///< s: ... for this long of stance re-level the filter (attitude_resets)
   real init_duration_s = real(0.5);          ///< s of stillness averaged for the initial attitude
@@ -85,6 +86,10 @@ class EskfTracker {
 
   void reset();
   TrackerOutput push(const ImuSample& sample);
+  /// push() with the stance given from outside in place of the detector's verdict (stored
+  /// labels: what a perfect detector would give this filter). The detector still runs: its
+  /// statistic gates the updates within a stance as in push().
+  TrackerOutput push(const ImuSample& sample, bool stance);
   /// The end of the input: emits the last step, still waiting for its stance to end.
   TrackerOutput finish();
 
@@ -108,6 +113,7 @@ class EskfTracker {
   void external_variance(int index, real var) { filter_.add_variance(index, var); }
 
  private:
+  TrackerOutput push_stance(const ImuSample& sample, const bool* given_stance);
   void initialise();
   void stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s, bool first_stance_sample);
   /// A stance sample's reading: into the walk's calibration, then into the stance's field.
