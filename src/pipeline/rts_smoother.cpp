@@ -2,7 +2,13 @@
 #include "footnav/pipeline/rts_smoother.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace footnav::pipeline {
 
@@ -62,10 +68,66 @@ EskfVector transition_transpose_times(const core::EskfTransition& tr, const Eskf
 
 }  // namespace
 
+void RtsSmoother::FreeChunk::operator()(Record* p) const { std::free(p); }
+
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+void pack(const EskfMatrix& m, real* upper) {
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = i; j < kEskfStates; ++j) *upper++ = m.a[i][j];
+}
+
+void unpack(const real* upper, EskfMatrix* m) {
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = i; j < kEskfStates; ++j) m->a[i][j] = m->a[j][i] = *upper++;
+}
+
+/// P_{k+1}- as predict() makes it from P_k+.
+EskfMatrix propagated(const EskfMatrix& post, const core::EskfTransition& tr, const core::EskfSettings& s) {
+  EskfMatrix p = post;
+  core::eskf_propagate_covariance(tr, &p);
+  core::eskf_add_process_noise(s, tr.dt_s, &p);
+  return p;
+}
+
+/// The same matrix up to rounding: a prior the filter changed otherwise differs by far more.
+bool same_covariance(const EskfMatrix& a, const EskfMatrix& b) {
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = 0; j < kEskfStates; ++j) {
+      const double scale = std::sqrt(std::fabs(double(b.a[i][i]) * double(b.a[j][j])));
+      if (!(std::fabs(double(a.a[i][j]) - double(b.a[i][j])) <= 1e-12 * scale)) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
 void RtsSmoother::push(const core::Eskf& f) {
-  if (size_ == chunks_.size() * kChunk) chunks_.push_back(std::make_unique_for_overwrite<Record[]>(kChunk));
-  at(size_++) = Record{f.state(), f.covariance(), f.prior_covariance(), f.last_transition(),
-                       f.correction_since_predict()};
+  if (size_ == chunks_.size() * kChunk) {
+    const std::size_t bytes = (kChunk * sizeof(Record) + kHugePage - 1) / kHugePage * kHugePage;
+    void* p = std::aligned_alloc(kHugePage, bytes);
+    if (p == nullptr) throw std::bad_alloc();
+#if defined(MADV_HUGEPAGE)
+    madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without it, 4 kB pages
+#endif
+    chunks_.emplace_back(static_cast<Record*>(p));
+  }
+  Record& r = at(size_);
+  r.x = f.state();
+  pack(f.covariance(), r.p_post);
+  r.transition = f.last_transition();
+  r.correction = f.correction_since_predict();
+  r.prior = -1;
+  if (size_ == 0) {
+    settings_ = f.settings();
+  } else if (!same_covariance(propagated(last_post_, r.transition, settings_), f.prior_covariance())) {
+    r.prior = int64_t(priors_.size());
+    priors_.push_back(f.prior_covariance());
+  }
+  last_post_ = f.covariance();
+  ++size_;
 }
 
 std::vector<SmoothedState> RtsSmoother::smooth() {
@@ -73,14 +135,18 @@ std::vector<SmoothedState> RtsSmoother::smooth() {
   const std::size_t n = size_;
   std::vector<SmoothedState> out(n);
   EskfVector e;  // smoothed error of sample k+1 about its posterior nominal state
+  EskfMatrix p_post;
   for (std::size_t i = n; i-- > 0;) {
     Record& r = at(i);
+    unpack(r.p_post, &p_post);
     if (i + 1 < n) {
       const Record& next = at(i + 1);
+      const EskfMatrix p_prior =
+          next.prior < 0 ? propagated(p_post, next.transition, settings_) : priors_[std::size_t(next.prior)];
       const EskfVector about_prior = e + next.correction;
       EskfVector y;
-      if (cholesky_solve(next.p_prior, about_prior, &y)) {
-        e = r.p_post * transition_transpose_times(next.transition, y);
+      if (cholesky_solve(p_prior, about_prior, &y)) {
+        e = p_post * transition_transpose_times(next.transition, y);
       } else {
         ++failures_;
         e = EskfVector{};

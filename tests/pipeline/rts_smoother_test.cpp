@@ -271,7 +271,7 @@ std::vector<EskfVector> batch_solution(const RecordedRun& run, const core::EskfS
 /// sensor (so their residuals are far from zero), a height and a mixed position-velocity
 /// measurement in between, and a position fix on one of the last ZUPT samples (two updates on
 /// one sample, the second about the nominal state the first corrected).
-void drive(RecordedRun* run, RtsSmoother* smoother, int n) {
+void drive(RecordedRun* run, RtsSmoother* smoother, int n, int inflate_after = -1) {
   core::Eskf& f = run->filter();
   const Quat q0 = Quat::from_euler({0.08, -0.05, 0.6});  // roll, pitch, yaw
   f.reset(q0, Vec3{2e-3, -1e-3, 5e-4});
@@ -295,6 +295,9 @@ void drive(RecordedRun* run, RtsSmoother* smoother, int n) {
     }
     if (k == n - 3) run->update_state(core::kEskfP + 0, 0.02 - f.p_w().x, 1e-6);
     run->end_sample(smoother);
+    // A variance added between two samples (an uncertainty from outside, a release): the next
+    // prior is no longer F P+ F^T + Q.
+    if (k == inflate_after) f.add_variance(core::kEskfV + 0, 1e-3);
   }
 }
 
@@ -387,6 +390,72 @@ TEST_F(RtsSmootherRun, LastSmoothedStateIsTheFilteredOne) {
   EXPECT_LE(rotation_angle(sm.back().q_b_to_w, f.q_b_to_w()), 8 * eps);  // renormalised only
   // ... while the last sample's ZUPT reaches back to the one before it.
   EXPECT_GT((sm[28].v_w - run.samples()[28].v_w).norm(), 1e-3);  // m/s
+}
+
+/// The RTS recursion in long double over the priors the filter recorded (or, with
+/// `propagated`, over F P+ F^T + Q in their place).
+std::vector<EskfVector> reference_rts(const std::vector<Sample>& x, const core::EskfSettings& settings,
+                                      bool propagated) {
+  const size_t n = x.size();
+  std::vector<EskfVector> out(n);
+  std::vector<ld> e(S, 0);
+  for (size_t k = n - 1; k-- > 0;) {
+    const Dense F = transition_matrix(x[k + 1].transition);
+    const Dense P = to_dense(x[k].p_post);
+    Dense prior = to_dense(x[k + 1].p_prior);
+    if (propagated) {
+      const Dense Q = process_noise(settings, x[k + 1].transition.dt_s);
+      for (int i = 0; i < S; ++i)
+        for (int j = 0; j < S; ++j) {
+          ld v = Q(i, j);
+          for (int l = 0; l < S; ++l)
+            for (int m = 0; m < S; ++m) v += F(i, l) * P(l, m) * F(j, m);
+          prior(i, j) = v;
+        }
+    }
+    std::vector<ld> b(S);
+    for (int i = 0; i < S; ++i) b[size_t(i)] = e[size_t(i)] + ld(x[k + 1].d.a[i][0]);
+    const Dense inv = inverse_spd(prior);
+    std::vector<ld> y(S, 0), fty(S, 0);
+    for (int i = 0; i < S; ++i)
+      for (int j = 0; j < S; ++j) y[size_t(i)] += inv(i, j) * b[size_t(j)];
+    for (int i = 0; i < S; ++i)
+      for (int j = 0; j < S; ++j) fty[size_t(i)] += F(j, i) * y[size_t(j)];
+    for (int i = 0; i < S; ++i) {
+      e[size_t(i)] = 0;
+      for (int j = 0; j < S; ++j) e[size_t(i)] += P(i, j) * fty[size_t(j)];
+      out[k].a[i][0] = double(e[size_t(i)]);
+    }
+  }
+  return out;
+}
+
+// The smoother keeps only what it cannot recompute: a prior the filter changed between samples
+// is kept whole, and the result is the RTS recursion over the filter's own priors.
+TEST(RtsSmoother, KeepsAPriorTheFilterChangedBetweenSamples) {
+  const core::EskfSettings settings;
+  RecordedRun run{settings};
+  RtsSmoother smoother;
+  drive(&run, &smoother, 30, 12);
+  const std::vector<Sample>& x = run.samples();
+  const std::vector<SmoothedState> sm = smoother.smooth();
+  ASSERT_EQ(sm.size(), x.size());
+  EXPECT_EQ(smoother.failures(), 0u);
+  const std::vector<EskfVector> exact = reference_rts(x, settings, false);
+  const std::vector<EskfVector> wrong = reference_rts(x, settings, true);
+  double scale = 0, worst = 0, apart = 0;
+  for (size_t k = 0; k < x.size(); ++k) {
+    core::EskfState want{x[k].p_w, x[k].v_w, x[k].q_b_to_w, x[k].ba_b, x[k].bg_b};
+    want.inject(exact[k]);
+    core::EskfState other{x[k].p_w, x[k].v_w, x[k].q_b_to_w, x[k].ba_b, x[k].bg_b};
+    other.inject(wrong[k]);
+    scale = std::max(scale, (want.p_w - x[k].p_w).norm());
+    worst = std::max(worst, (sm[k].p_w - want.p_w).norm());
+    apart = std::max(apart, (other.p_w - want.p_w).norm());
+  }
+  EXPECT_GT(scale, 1e-3);           // m: the smoothing moves the walk
+  EXPECT_GT(apart, 1e-3 * scale);   // the changed prior matters ...
+  EXPECT_LE(worst, 1e-9 * scale);   // ... and the smoother used it
 }
 
 TEST(RtsSmoother, OneRecordGivesTheFilteredState) {

@@ -101,6 +101,25 @@ void eskf_propagate_covariance(const EskfTransition& tr, EskfMatrix* P) {
     for (int j = 0; j < i; ++j) a[i][j] = a[j][i];
 }
 
+void eskf_add_process_noise(const EskfSettings& s, real dt, EskfMatrix* P) {
+  // From continuous densities (rate independent). White specific force integrates into
+  // velocity (dt) and position (dt^3/3, cross dt^2/2); isotropic noise stays isotropic in the
+  // world frame.
+  const real qa = s.accel_noise_density * s.accel_noise_density;
+  const real qg = s.gyro_noise_density * s.gyro_noise_density;
+  const real qba = s.accel_bias_walk * s.accel_bias_walk;
+  const real qbg = s.gyro_bias_walk * s.gyro_bias_walk;
+  for (int i = 0; i < 3; ++i) {
+    P->a[kEskfP + i][kEskfP + i] += qa * dt * dt * dt / 3;
+    P->a[kEskfP + i][kEskfV + i] += qa * dt * dt / 2;
+    P->a[kEskfV + i][kEskfP + i] += qa * dt * dt / 2;
+    P->a[kEskfV + i][kEskfV + i] += qa * dt;
+    P->a[kEskfTheta + i][kEskfTheta + i] += qg * dt;
+    P->a[kEskfBa + i][kEskfBa + i] += qba * dt;
+    P->a[kEskfBg + i][kEskfBg + i] += qbg * dt;
+  }
+}
+
 Eskf::Eskf(const EskfSettings& settings) : settings_(settings) { reset(Quat::identity(), Vec3{}); }
 
 void Eskf::reset(const Quat& q_b_to_w, const Vec3& gyro_bias_b) {
@@ -148,23 +167,7 @@ void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
   transition_ = EskfTransition{q_mid.to_matrix(), f_w, dt};
   eskf_propagate_covariance(transition_, &P_);
 
-  // Process noise from continuous densities (rate independent). White specific force
-  // integrates into velocity (dt) and position (dt^3/3, cross dt^2/2); isotropic noise stays
-  // isotropic in the world frame.
-  const EskfSettings& s = settings_;
-  const real qa = s.accel_noise_density * s.accel_noise_density;
-  const real qg = s.gyro_noise_density * s.gyro_noise_density;
-  const real qba = s.accel_bias_walk * s.accel_bias_walk;
-  const real qbg = s.gyro_bias_walk * s.gyro_bias_walk;
-  for (int i = 0; i < 3; ++i) {
-    P_.a[kEskfP + i][kEskfP + i] += qa * dt * dt * dt / 3;
-    P_.a[kEskfP + i][kEskfV + i] += qa * dt * dt / 2;
-    P_.a[kEskfV + i][kEskfP + i] += qa * dt * dt / 2;
-    P_.a[kEskfV + i][kEskfV + i] += qa * dt;
-    P_.a[kEskfTheta + i][kEskfTheta + i] += qg * dt;
-    P_.a[kEskfBa + i][kEskfBa + i] += qba * dt;
-    P_.a[kEskfBg + i][kEskfBg + i] += qbg * dt;
-  }
+  eskf_add_process_noise(settings_, dt, &P_);
   P_prior_ = P_;
 }
 

@@ -130,6 +130,8 @@ class Eskf {
 
 /// P <- F P F^T for the block-sparse F of one interval (also used by the smoother).
 void eskf_propagate_covariance(const EskfTransition& tr, EskfMatrix* P);
+/// P <- P + Q for an interval of dt_s (what predict() adds after the propagation).
+void eskf_add_process_noise(const EskfSettings& settings, real dt_s, EskfMatrix* P);
 /// F P (left product only), the block-sparse way.
 void eskf_apply_transition(const EskfTransition& tr, EskfMatrix* M);
 
