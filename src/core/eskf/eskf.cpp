@@ -18,20 +18,21 @@ void add_block_rows(EskfMatrix* M, int r0, const Mat3& B, int s0) {
   }
 }
 
-// The update P+ = P - K (P H^T)^T for the optimal gain K = P H^T S^-1: symmetric by
-// construction (it equals P - P H^T S^-1 H P), so only the upper triangle is computed and then
-// mirrored. Exactly the Joseph form's value for the optimal gain at a third of its cost; it
-// stays positive definite here because every update observes states the prediction keeps
-// well above rounding (docs/eskf.md, "Covariance update").
-template <int M>
-void subtract_gain_product(const Matrix<kEskfStates, M>& K, const Matrix<kEskfStates, M>& PHt,
-                           EskfMatrix* P) {
-  for (int i = 0; i < kEskfStates; ++i)
-    for (int j = i; j < kEskfStates; ++j) {
-      real s = 0;
-      for (int k = 0; k < M; ++k) s += K.a[i][k] * PHt.a[j][k];
-      P->a[i][j] -= s;
-    }
+// One scalar update on the upper triangle of P: with ph = P h^T and S = h P h^T + r,
+// P+ = P - ph ph^T / S (the optimal gain's update, symmetric by construction, so only j >= i
+// is computed; exactly the Joseph form's value for that gain at a third of its cost) and
+// dx += ph y / S. It stays positive definite here because every update observes states the
+// prediction keeps well above rounding (docs/eskf.md, "Covariance update").
+void scalar_update_upper(const real* ph, real S, real y, EskfMatrix* P, EskfVector* dx) {
+  const real inv_s = real(1) / S;
+  for (int i = 0; i < kEskfStates; ++i) {
+    const real k = ph[i] * inv_s;
+    dx->a[i][0] += k * y;
+    for (int j = i; j < kEskfStates; ++j) P->a[i][j] -= k * ph[j];
+  }
+}
+
+void mirror_upper(EskfMatrix* P) {
   for (int i = 1; i < kEskfStates; ++i)
     for (int j = 0; j < i; ++j) P->a[i][j] = P->a[j][i];
 }
@@ -188,23 +189,25 @@ void Eskf::add_variance_along(int offset, const Vec3& u, real var) {
 }
 
 bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
-  Mat3 S = P_.block3(o, o);
-  for (int i = 0; i < 3; ++i) S.m[i][i] += noise_var[i];
-  Mat3 S_inv;
-  if (!invert3(S, &S_inv)) return false;
-  // K = P H^T S^-1, with P H^T the three columns at o.
-  Matrix<kEskfStates, 3> PHt, K;
-  for (int i = 0; i < kEskfStates; ++i)
-    for (int k = 0; k < 3; ++k) PHt.a[i][k] = P_.a[i][o + k];
-  for (int i = 0; i < kEskfStates; ++i)
-    for (int k = 0; k < 3; ++k)
-      K.a[i][k] = PHt.a[i][0] * S_inv.m[0][k] + PHt.a[i][1] * S_inv.m[1][k] + PHt.a[i][2] * S_inv.m[2][k];
+  // With R diagonal the three components are independent measurements, so three scalar
+  // updates in sequence give the batch update's P and dx (up to rounding): no 3x3 inverse, no
+  // 15x3 gain, and each on the upper triangle only. The state is checked before any of it is
+  // touched: a positive variance per axis keeps every S positive.
+  for (int k = 0; k < 3; ++k) {
+    if (!(noise_var[k] > real(0)) || !std::isfinite(noise_var[k]) || !std::isfinite(residual[k])) return false;
+    for (int i = 0; i < kEskfStates; ++i)
+      if (!std::isfinite(P_.a[i][o + k])) return false;
+  }
   EskfVector dx;
-  for (int i = 0; i < kEskfStates; ++i)
-    dx.a[i][0] = K.a[i][0] * residual.x + K.a[i][1] * residual.y + K.a[i][2] * residual.z;
-  if (!dx.is_finite()) return false;
-
-  subtract_gain_product<3>(K, PHt, &P_);
+  for (int k = 0; k < 3; ++k) {
+    const int c = o + k;
+    real ph[kEskfStates];  // column c of P, read from the upper triangle
+    for (int i = 0; i < c; ++i) ph[i] = P_.a[i][c];
+    for (int i = c; i < kEskfStates; ++i) ph[i] = P_.a[c][i];
+    // The residual of this component after the components before it (the measurement is linear).
+    scalar_update_upper(ph, ph[c] + noise_var[k], residual[k] - dx.a[c][0], &P_, &dx);
+  }
+  mirror_upper(&P_);
   inject(dx);
   return true;
 }
@@ -234,12 +237,9 @@ bool Eskf::update_state(int index, real residual, real noise_var) {
 
 bool Eskf::update_scalar_with(const EskfVector& Ph, real S, real residual) {
   if (!(S > real(0)) || !std::isfinite(S)) return false;
-  EskfVector K, dx;
-  for (int i = 0; i < kEskfStates; ++i) {
-    K.a[i][0] = Ph.a[i][0] / S;
-    dx.a[i][0] = K.a[i][0] * residual;
-  }
-  subtract_gain_product<1>(K, Ph, &P_);
+  EskfVector dx;
+  scalar_update_upper(&Ph.a[0][0], S, residual, &P_, &dx);
+  mirror_upper(&P_);
   inject(dx);
   return true;
 }

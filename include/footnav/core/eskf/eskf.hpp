@@ -84,7 +84,8 @@ class Eskf {
 
   /// Direct observation of the 3 states at `offset` (kEskfV for zero velocity, kEskfBg for
   /// zero angular rate: the gyro then reads its bias): residual = z - h(x), noise variance per
-  /// axis. Returns false (state untouched) if the innovation is singular.
+  /// axis (positive). Returns false (state untouched) for a variance that is not or a residual
+  /// or covariance column that is not finite.
   bool update_block(int offset, const Vec3& residual, const Vec3& noise_var);
 
   /// A scalar measurement with Jacobian h (1 x 15).
