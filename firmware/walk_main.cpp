@@ -30,10 +30,19 @@ footnav::core::EskfTrackerSettings without_contact_settings() {
   s.use_yaw_rate_update = false;
   return s;
 }
+footnav::core::EskfTrackerSettings device_settings() {
+  footnav::core::EskfTrackerSettings s;
+  // The default with the covariance propagated every third sample at 166.7 Hz (docs/eskf.md,
+  // "Cost on the device": on the host no group of the manifest loses more than 3.5 %).
+  s.filter.covariance_interval_s = footnav::core::real(0.018);
+  return s;
+}
 footnav::core::EskfTracker eskf;
 footnav::fw::WalkGait gait;
 footnav::core::EskfTracker eskf_without_contact(without_contact_settings());
 footnav::fw::WalkGait gait_without_contact;
+footnav::core::EskfTracker eskf_device(device_settings());
+footnav::fw::WalkGait gait_device;
 #endif
 }  // namespace
 
@@ -48,6 +57,7 @@ int main() {
 #if defined(FOOTNAV_FW_HAVE_ESKF)
   run_walk("eskf", eskf, kWalk, kWalkSamples, kWalkConfig, ipt, &gait);
   run_walk("eskf-without-contact", eskf_without_contact, kWalk, kWalkSamples, kWalkConfig, ipt, &gait_without_contact);
+  run_walk("eskf-device", eskf_device, kWalk, kWalkSamples, kWalkConfig, ipt, &gait_device);
 #endif
   Line().text("stack_peak_bytes=").integer(stack_used_bytes()).send();
   Line().text("end").send();

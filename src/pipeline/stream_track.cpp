@@ -177,6 +177,12 @@ StreamTracker::StreamTracker(const TrackOptions& options, TrackSink* sink) : imp
   }
   m.tracker = method->make(options);
   m.smooth = method->offline || (options.smooth && m.tracker->filter() != nullptr);
+  if (m.smooth && m.tracker->filter() != nullptr && m.tracker->filter()->settings().covariance_interval_s > 0) {
+    // The smoother reads one transition and one prior covariance per prediction.
+    m.error = "the smoother needs filter_covariance_interval_s=0 (the covariance propagated every sample)";
+    m.tracker.reset();
+    return;
+  }
   if (options.gait) m.gait = std::make_unique<core::GaitAnalyzer>(options.gait_settings);
 }
 

@@ -150,6 +150,55 @@ TEST(ZeroVelocityDetector, CountsEveryStepOfTheSimulatedWalkAtEveryRate) {
   }
 }
 
+// The covariance propagated once per 30 ms from the summed increments (the device's cost,
+// docs/eskf.md) against every 10 ms prediction over two gait cycles: the first-order blocks
+// add up, so the variances stay within a few percent. With zero-velocity updates in between
+// (on the covariance as last propagated) it stays symmetric and positive definite.
+TEST(Eskf, CovarianceOverSummedPredictionsStaysNearTheOneOfEveryPrediction) {
+  EskfSettings every3;
+  every3.covariance_interval_s = real(0.03);
+  Eskf each, summed(every3), updated(every3);
+  const double dt = 0.01;
+  double worst = 0;
+  for (int i = 0; i < 240; ++i) {  // two gait cycles of 1.2 s
+    const ImuSample s = gait_sample(i, dt);
+    each.predict(s.accel_b, s.gyro_b, real(dt));
+    summed.predict(s.accel_b, s.gyro_b, real(dt));
+    updated.predict(s.accel_b, s.gyro_b, real(dt));
+    if (std::fmod(s.t_s, 1.2) < 0.6) ASSERT_TRUE(updated.update_block(kEskfV, -updated.v_w(), {1e-4, 1e-4, 1e-4}));
+    if (i % 3 != 2) continue;  // propagated here
+    ASSERT_NEAR(summed.last_transition().dt_s, 0.03, 1e-12) << i;
+    for (int k = 0; k < kEskfStates; ++k) {
+      const double p1 = each.covariance()(k, k), p3 = summed.covariance()(k, k);
+      worst = std::max(worst, std::fabs(p3 - p1) / p1);
+    }
+  }
+  EXPECT_LT(worst, 0.05);
+  EXPECT_GT(worst, 0.0);  // not the same computation
+  EXPECT_EQ(max_asymmetry(updated.covariance()), 0.0);
+  EXPECT_TRUE(is_positive_definite(updated.covariance()));
+}
+
+// The stance updates once per 40 ms after the first 0.2 s of a stance (the device's cost): the
+// long stances of the simulated walk get fewer zero-velocity updates, the track stays the
+// same within centimetres.
+TEST(EskfTracker, StanceUpdatesOnceAnIntervalKeepTheTrack) {
+  const auto sim = footnav::sim::simulate("rectangle", 3, 100);
+  ASSERT_TRUE(sim.ok()) << sim.error;
+  EskfTrackerSettings sparse;
+  sparse.stance_update_interval_s = real(0.04);
+  EskfTracker every, fewer(sparse);
+  Pose a, b;
+  for (const ImuSample& s : sim.simulation.samples) {
+    a = every.push(s).pose;
+    b = fewer.push(s).pose;
+  }
+  EXPECT_EQ(every.steps(), fewer.steps());
+  EXPECT_LT(fewer.diagnostics().zupts, every.diagnostics().zupts * 2 / 3);
+  EXPECT_GT(fewer.diagnostics().zupts, every.diagnostics().zupts / 5);
+  EXPECT_LT((a.p_w - b.p_w).norm(), 0.1);
+}
+
 TEST(EskfTracker, SameWalkAtOneHundredTwoHundredAndFourHundredHertzGivesTheSameTrack) {
   Vec3 end[3];
   int k = 0;

@@ -321,6 +321,14 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
   const WalkRun fw_before = parse(text, "eskf-without-contact");
   compare(host_before, fw_before, "eskf-without-contact");
   compare_strides(host_before, fw_before);
+  footnav::core::EskfTrackerSettings device;
+  device.filter.covariance_interval_s = 0.018;  // "eskf-device", as the image builds it
+  footnav::core::EskfTracker eskf_device(device);
+  footnav::fw::WalkGait gait_device;
+  const WalkRun host_device = run_host(eskf_device, &gait_device);
+  const WalkRun fw_device = parse(text, "eskf-device");
+  compare(host_device, fw_device, "eskf-device");
+  compare_strides(host_device, fw_device);
 #endif
 #endif
 }
@@ -329,14 +337,15 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
 // beside it must take at most 250 000 instructions on any one sample (3.5 ms at one instruction
 // a cycle, the rest of the period for the sensors' reads and the radio) and 72 000 on average
 // (1 ms, so that a 400 Hz sensor fits too). The default ESKF (the rolling contact and the still
-// foot's heading rate) and the one without them. The mean is not met yet (measured 151 k for
-// the default, docs/firmware.md): it is held as a regression guard at 160 k until it is.
+// foot's heading rate), the one without them and the default with the covariance every third
+// sample (eskf-device). The mean is not met yet (measured 140 k for the default, 110 k for
+// eskf-device, docs/firmware.md): it is held as a regression guard at 145 k until it is.
 TEST(Firmware, EskfWithGaitKeepsTheDevicesTimeBudget) {
 #if !defined(FOOTNAV_FW_WALK_ELF) || !defined(FOOTNAV_FW_HAVE_ESKF)
   GTEST_SKIP() << "no walk image with the ESKF (scripts/install-deps.sh --cross)";
 #else
   const std::string& text = run_qemu();
-  for (const char* name : {"eskf", "eskf-without-contact"}) {
+  for (const char* name : {"eskf", "eskf-without-contact", "eskf-device"}) {
     SCOPED_TRACE(name);
     const WalkRun fw = parse(text, name);
     ASSERT_GT(fw.total_instr_per_sample, 0) << "the image reports the cost of both per sample";
@@ -344,7 +353,7 @@ TEST(Firmware, EskfWithGaitKeepsTheDevicesTimeBudget) {
                 name, fw.total_instr_per_sample, fw.total_instr_max, fw.instr_per_sample, fw.instr_max,
                 fw.gait_instr_per_sample, fw.gait_instr_max);
     EXPECT_LE(fw.total_instr_max, 250000) << "instructions on the costliest sample";
-    EXPECT_LE(fw.total_instr_per_sample, 160000) << "instructions per sample on average (the budget is 72 000)";
+    EXPECT_LE(fw.total_instr_per_sample, 145000) << "instructions per sample on average (the budget is 72 000)";
   }
 #endif
 }

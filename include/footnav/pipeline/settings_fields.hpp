@@ -105,6 +105,7 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("filter_init_yaw_std_rad", s.filter.init_yaw_std_rad);
   v("filter_init_accel_bias_std_mps2", s.filter.init_accel_bias_std_mps2);
   v("filter_init_gyro_bias_std_rad_s", s.filter.init_gyro_bias_std_rad_s);
+  v("filter_covariance_interval_s", s.filter.covariance_interval_s);
   visit_detector("detector_", s.detector, v);
   v("reference_dt_s", s.reference_dt_s);
   v("zupt_velocity_std_mps", s.zupt_velocity_std_mps);
@@ -122,6 +123,8 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("yaw_rate_std_rad_s", s.yaw_rate_std_rad_s);
   v("yaw_rate_gate", s.yaw_rate_gate);
   v("still_rate_max_rad_s", s.still_rate_max_rad_s);
+  v("stance_update_interval_s", s.stance_update_interval_s);
+  v("stance_update_interval_after_s", s.stance_update_interval_after_s);
   v("release_start_gyro_bias", s.release_start_gyro_bias);
   v("use_magnetometer", s.use_magnetometer);
   v("mag_heading_std_rad", s.mag.heading_std_rad);

@@ -139,6 +139,8 @@ void Eskf::reset(const Quat& q_b_to_w, const Vec3& gyro_bias_b) {
   P_prior_ = P_;
   transition_ = EskfTransition{Mat3::identity(), Vec3{}, 0};
   correction_ = EskfVector{};
+  pending_n_ = 0;
+  pending_dt_ = 0;
 }
 
 void Eskf::relevel(const Quat& q_b_to_w) {
@@ -165,7 +167,37 @@ void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
   x_.v_w += a_w * dt;
   x_.q_b_to_w = (q_mid * half_turn).normalized();  // Exp(w dt) = Exp(w dt / 2)^2
 
-  transition_ = EskfTransition{q_mid.to_matrix(), f_w, dt};
+  const Mat3 r = q_mid.to_matrix();
+  // The first prediction of an interval is held as it is (so that one alone propagates as
+  // before, to the bit), the sums start with the second.
+  if (pending_n_ == 0) {
+    transition_ = EskfTransition{r, f_w, dt};
+  } else {
+    if (pending_n_ == 1) {
+      pending_r_dt_ = transition_.r_b_to_w * transition_.dt_s;
+      pending_f_dt_ = transition_.f_w * transition_.dt_s;
+    }
+    pending_r_dt_ = pending_r_dt_ + r * dt;
+    pending_f_dt_ += f_w * dt;
+  }
+  pending_dt_ += dt;
+  ++pending_n_;
+  // Propagate at the prediction nearest the interval's end.
+  if (pending_dt_ + dt / 2 >= settings_.covariance_interval_s) propagate_pending();
+}
+
+void Eskf::propagate_pending() {
+  if (pending_n_ == 0) return;
+  const real dt = pending_dt_;
+  if (pending_n_ > 1) {
+    // F = I + the summed first-order blocks over the whole interval (p, v: dt; v, theta:
+    // -[sum f_w dt]x; v, ba and theta, bg: -sum R dt), the products of two blocks (dt^2 terms)
+    // left out as in every single prediction.
+    const real inv_dt = real(1) / dt;
+    transition_ = EskfTransition{pending_r_dt_ * inv_dt, pending_f_dt_ * inv_dt, dt};
+  }
+  pending_n_ = 0;
+  pending_dt_ = 0;
   eskf_propagate_covariance(transition_, &P_);
 
   eskf_add_process_noise(settings_, dt, &P_);

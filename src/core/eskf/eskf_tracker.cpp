@@ -53,6 +53,10 @@ void EskfTracker::reset() {
   step_first_sample_ = 0;
   vz_max_ = vz_min_ = 0;
   inconsistent_s_ = 0;
+  last_stance_sample_ = 0;
+  stance_seen_ = false;
+  stance_update_dt_s_ = 0;
+  stance_s_ = 0;
   step_pending_ = false;
   pending_step_ = StepEvent{};
   last_pose_ = Pose{};
@@ -68,14 +72,27 @@ void EskfTracker::initialise() {
   level_active_ = true;  // the start-up stance is the height reference
 }
 
-void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s, bool first_stance_sample) {
+void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real sample_dt_s, bool first_stance_sample) {
   const EskfTrackerSettings& st = settings_;
+  const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
+  const bool quiet = zd.statistic < st.zupt_threshold_ratio * zd.threshold;
+  if (st.use_magnetometer) mag_sample(s, sample_dt_s, quiet);
+  // The updates on a stance's first sample, then once stance_update_interval_s (at the sample
+  // nearest its end), each for the stance time since the last.
+  const uint64_t index = samples_ - 1;
+  const bool continues = stance_seen_ && index == last_stance_sample_ + 1;
+  stance_seen_ = true;
+  last_stance_sample_ = index;
+  stance_update_dt_s_ = continues ? stance_update_dt_s_ + sample_dt_s : sample_dt_s;
+  stance_s_ = continues ? stance_s_ + sample_dt_s : sample_dt_s;
+  if (continues && !first_stance_sample && stance_s_ > st.stance_update_interval_after_s &&
+      stance_update_dt_s_ + sample_dt_s / 2 < st.stance_update_interval_s)
+    return;
+  const real dt_s = stance_update_dt_s_;
+  stance_update_dt_s_ = 0;
   // Per-sample variances scaled by reference_dt / dt: the same information per second of stance.
   const real scale = st.reference_dt_s / (dt_s > real(1e-6) ? dt_s : real(1e-6));
-  const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   const real vv = st.zupt_velocity_std_mps * st.zupt_velocity_std_mps * scale;
-  const bool quiet = zd.statistic < st.zupt_threshold_ratio * zd.threshold;
-  if (st.use_magnetometer) mag_sample(s, dt_s, quiet);
   if (!quiet) {
     ++diag_.stance_without_zupt;
   } else {

@@ -59,6 +59,13 @@ struct EskfSettings {
   /// 0.08 g, zero-rate offset up to 20 deg/s), so an estimate driven there is garbage in.
   real max_accel_bias_mps2 = real(2.0);      ///< m/s^2 per axis
   real max_gyro_bias_rad_s = real(0.4);      ///< rad/s per axis
+  /// s: the covariance is propagated once this long (at the prediction nearest the interval's
+  /// end) from the predictions' summed increments (sum of R dt and of f_w dt, dt) with the
+  /// process noise of the whole interval; the nominal state still every prediction, and the
+  /// updates in between use the covariance as last propagated. 0: every prediction (the
+  /// smoother needs 0: it reads one transition and prior per prediction). For the device's
+  /// cost (docs/eskf.md, "Cost on the device").
+  real covariance_interval_s = 0;
 };
 
 /// What one prediction used, for the smoother: F = I + blocks built from these.
@@ -108,9 +115,12 @@ class Eskf {
   const Quat& q_b_to_w() const { return x_.q_b_to_w; }
   const Vec3& accel_bias_b() const { return x_.ba_b; }
   const Vec3& gyro_bias_b() const { return x_.bg_b; }
+  /// The covariance at the last propagation and the updates since.
   const EskfMatrix& covariance() const { return P_; }
-  /// The covariance after the last predict(), before any update (for the smoother).
+  /// The covariance after the last propagation, before any update (for the smoother).
   const EskfMatrix& prior_covariance() const { return P_prior_; }
+  /// The transition of the last propagation (with covariance_interval_s > 0 between two
+  /// propagations it may hold the first prediction of the next).
   const EskfTransition& last_transition() const { return transition_; }
   /// The error injected into the nominal state since the last predict() (sum of updates).
   const EskfVector& correction_since_predict() const { return correction_; }
@@ -118,6 +128,8 @@ class Eskf {
 
  private:
   void inject(const EskfVector& dx);
+  /// Propagates the covariance over the predictions since the last propagation.
+  void propagate_pending();
   /// The scalar update given P h^T and the innovation variance S = h P h^T + R.
   bool update_scalar_with(const EskfVector& Ph, real S, real residual);
 
@@ -127,6 +139,12 @@ class Eskf {
   alignas(64) EskfMatrix P_prior_;
   EskfTransition transition_;
   EskfVector correction_;
+  // The predictions not yet propagated into P_: the first one's transition in transition_,
+  // from the second on the sums of R dt and f_w dt; dt summed.
+  Mat3 pending_r_dt_;
+  Vec3 pending_f_dt_;
+  real pending_dt_ = 0;
+  int pending_n_ = 0;
 };
 
 /// P <- F P F^T for the block-sparse F of one interval (also used by the smoother).
