@@ -2,6 +2,8 @@
 #include "footnav/core/eskf/eskf.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "footnav/core/math/conventions.hpp"
 
@@ -15,6 +17,19 @@ void add_block_rows(EskfMatrix* M, int r0, const Mat3& B, int s0) {
     const real x0 = M->a[s0][j], x1 = M->a[s0 + 1][j], x2 = M->a[s0 + 2][j];
     for (int i = 0; i < 3; ++i)
       M->a[r0 + i][j] += B.m[i][0] * x0 + B.m[i][1] * x1 + B.m[i][2] * x2;
+  }
+}
+
+// Finite from the exponent's bits: without an FPU std::isfinite is two soft-float comparisons.
+bool finite_bits(real x) {
+  if constexpr (sizeof(real) == 4) {
+    uint32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7F800000u) != 0x7F800000u;
+  } else {
+    uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7FF0000000000000u) != 0x7FF0000000000000u;
   }
 }
 
@@ -160,7 +175,7 @@ void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
   // Attitude: q <- q (x) Exp(w dt) (Sola Eq. 260c); the specific force is rotated with the
   // mid-interval attitude, second order in dt.
   const Quat half_turn = Quat::from_rotation_vector(w_b * (dt / 2));
-  const Quat q_mid = (x_.q_b_to_w * half_turn).normalized();
+  const Quat q_mid = x_.q_b_to_w * half_turn;  // unit to rounding: both factors are
   const Vec3 f_w = q_mid.rotate(f_b);
   const Vec3 a_w = f_w + kGravity_w;
   x_.p_w += x_.v_w * dt + a_w * (dt * dt / 2);
@@ -228,7 +243,7 @@ bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
   for (int k = 0; k < 3; ++k) {
     if (!(noise_var[k] > real(0)) || !std::isfinite(noise_var[k]) || !std::isfinite(residual[k])) return false;
     for (int i = 0; i < kEskfStates; ++i)
-      if (!std::isfinite(P_.a[i][o + k])) return false;
+      if (!finite_bits(P_.a[i][o + k])) return false;
   }
   EskfVector dx;
   for (int k = 0; k < 3; ++k) {
@@ -294,7 +309,7 @@ void clamp(Vec3* v, real limit) {
 void EskfState::inject(const EskfVector& dx) {
   p_w += block(dx, kEskfP);
   v_w += block(dx, kEskfV);
-  q_b_to_w = (Quat::from_rotation_vector(block(dx, kEskfTheta)) * q_b_to_w).normalized();
+  q_b_to_w = Quat::from_rotation_vector(block(dx, kEskfTheta)) * q_b_to_w;  // unit to rounding (the next predict() normalizes)
   ba_b += block(dx, kEskfBa);
   bg_b += block(dx, kEskfBg);
 }
