@@ -124,7 +124,6 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("yaw_rate_gate", s.yaw_rate_gate);
   v("still_rate_max_rad_s", s.still_rate_max_rad_s);
   v("stance_update_interval_s", s.stance_update_interval_s);
-  v("stance_update_interval_after_s", s.stance_update_interval_after_s);
   v("release_start_gyro_bias", s.release_start_gyro_bias);
   v("use_magnetometer", s.use_magnetometer);
   v("mag_heading_std_rad", s.mag.heading_std_rad);

@@ -214,8 +214,7 @@ void Eskf::propagate_pending() {
   pending_n_ = 0;
   pending_dt_ = 0;
   eskf_propagate_covariance(transition_, &P_);
-
-  eskf_add_process_noise(settings_, dt, &P_);
+  eskf_add_process_noise(settings_, dt, &P_);  // of the whole interval
   P_prior_ = P_;
 }
 

@@ -85,7 +85,7 @@ void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real sampl
   last_stance_sample_ = index;
   stance_update_dt_s_ = continues ? stance_update_dt_s_ + sample_dt_s : sample_dt_s;
   stance_s_ = continues ? stance_s_ + sample_dt_s : sample_dt_s;
-  if (continues && !first_stance_sample && stance_s_ > st.stance_update_interval_after_s &&
+  if (continues && !first_stance_sample && stance_s_ > kStanceEverySample_s &&
       stance_update_dt_s_ + sample_dt_s / 2 < st.stance_update_interval_s)
     return;
   const real dt_s = stance_update_dt_s_;

@@ -136,15 +136,15 @@ class Eskf {
   EskfSettings settings_;
   EskfState x_;
   alignas(64) EskfMatrix P_;
-  alignas(64) EskfMatrix P_prior_;
-  EskfTransition transition_;
-  EskfVector correction_;
-  // The predictions not yet propagated into P_: the first one's transition in transition_,
-  // from the second on the sums of R dt and f_w dt; dt summed.
+  // The predictions not yet propagated into P_ (in the padding before P_prior_'s line): the
+  // first one's transition in transition_, from the second on the sums of R dt and f_w dt.
   Mat3 pending_r_dt_;
   Vec3 pending_f_dt_;
   real pending_dt_ = 0;
   int pending_n_ = 0;
+  alignas(64) EskfMatrix P_prior_;
+  EskfTransition transition_;
+  EskfVector correction_;
 };
 
 /// P <- F P F^T for the block-sparse F of one interval (also used by the smoother).

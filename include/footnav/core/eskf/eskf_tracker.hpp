@@ -26,6 +26,9 @@
 
 namespace footnav::core {
 
+/// s: with stance_update_interval_s, every stance sample gets its updates for this long.
+inline constexpr real kStanceEverySample_s = real(0.2);
+
 /// How each default was chosen, with the figures: docs/eskf.md, "Settings".
 struct EskfTrackerSettings {
   EskfSettings filter;
@@ -41,12 +44,12 @@ struct EskfTrackerSettings {
   real yaw_rate_std_rad_s = real(0.02);      ///< rad/s per sample at reference_dt_s
   real yaw_rate_gate = real(0.1);            ///< only where T < gate * threshold (mid-stance, no pivot)
   real still_rate_max_rad_s = real(0.02);    ///< ZARU and heading rate only where |gyro - bg| is below this (0: every stance sample; docs/eskf.md)
-  /// s: the stance updates (zero velocity, ZARU, heading rate, level) on a stance's first sample
-  /// and then once this long, each with the information of the samples since (variance scaled
-  /// by reference_dt_s over the time since the last): 0 on every stance sample (docs/eskf.md,
+  /// s: the stance updates (zero velocity, ZARU, heading rate, level) on every sample of a
+  /// stance's first kStanceEverySample_s (a run's short stances keep them all) and then once
+  /// this long, each with the information of the samples since (variance scaled by
+  /// reference_dt_s over the time since the last): 0 on every stance sample (docs/eskf.md,
   /// "Cost on the device").
   real stance_update_interval_s = 0;
-  real stance_update_interval_after_s = real(0.2);  ///< s: the interval only after this long of stance (a run's short stances keep every sample)
   bool release_start_gyro_bias = false;      ///< at the first swing, the gyro bias's variance back to its initial one: a standing foot's bias is not a walking one's
   bool use_magnetometer = false;             ///< compass heading updates in steady, undisturbed stances (mag_heading.hpp)
   MagHeadingSettings mag;                    ///< when a stance's field is trusted
