@@ -62,6 +62,8 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
   if (search_.stage != Stage::kNone && !(s.t_s > t_stance_flag_s_)) search_.regular = false;
 
   const real rate = s.gyro_b.norm();
+  const double dt = s.t_s - t_last_s_;
+  t_last_s_ = s.t_s;
   bool emitted = false;
   switch (phase_) {
     case Phase::kLanding:
@@ -89,6 +91,8 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
       if (!seen_stance_) break;  // moving from the start: no stance to begin a stride from
       phase_ = Phase::kSwing;
       t_swing_flag_s_ = s.t_s;
+      swing_flag_sample_ = index;
+      swing_turn_rad_ = 0;
       for (real& m : swing_m_) m = 0;
       pending_ = GaitStride{};
       pending_.t_ms_s = t_quiet_s_;
@@ -100,7 +104,9 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
     case Phase::kSwing:
       if (!stance) {
         if (pose.p_w.z > max_z_m_) max_z_m_ = pose.p_w.z;
-        const Vec3 g = s.gyro_b - up_b_ * s.gyro_b.dot(up_b_);  // the heading's turn left out
+        const real turn_rate = s.gyro_b.dot(up_b_);
+        if (dt > 0) swing_turn_rad_ += turn_rate * real(dt);
+        const Vec3 g = s.gyro_b - up_b_ * turn_rate;  // the heading's turn left out
         swing_m_[0] += g.x * g.x;
         swing_m_[1] += g.x * g.y;
         swing_m_[2] += g.x * g.z;
@@ -111,6 +117,7 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
       if (stance) {
         phase_ = Phase::kLanding;
         t_stance_flag_s_ = s.t_s;
+        stance_flag_sample_ = index;
         start_stance_at(s, index, pose);
         if (settings_.spread_search) start_search();  // the swing is all held now
       }
@@ -128,8 +135,18 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
 bool GaitEventDetector::finish_stride(uint64_t index, const Pose& pose) {
   finish_search(pose);
   search_.stage = Stage::kNone;
-  if (!(pending_.t_ic_s - pending_.t_tc_s >= double(settings_.min_swing_s))) return false;
-  if (!(swing_peak_ >= double(settings_.min_swing_rate_radps))) return false;  // no swing: a shuffle
+  const bool swing = pending_.t_ic_s - pending_.t_tc_s >= double(settings_.min_swing_s) &&
+                     swing_peak_ >= settings_.min_swing_rate_radps;
+  // No swing: a pivot if the foot turned, else a shuffle (no row).
+  pending_.turn_pivot = !swing && std::fabs(swing_turn_rad_) >= settings_.min_pivot_turn_rad;
+  if (!swing && !pending_.turn_pivot) return false;
+  if (pending_.turn_pivot) {  // no swing rotation to refine the flag's times from
+    pending_.t_tc_s = t_swing_flag_s_;
+    pending_.t_ic_s = t_stance_flag_s_;
+    pending_.tc_sample = swing_flag_sample_;
+    pending_.ic_sample = stance_flag_sample_;
+    pending_.pitch_tc_rad = pending_.pitch_ic_rad = real(NAN);
+  }
   pending_.index = ++strides_;
   pending_.final_sample = index;
   pending_.p_end_w = pose.p_w;
@@ -179,20 +196,20 @@ Vec3 GaitEventDetector::swing_axis(uint32_t flat, uint32_t oldest, uint32_t last
   return keep ? v : v * real(-1);
 }
 
-double GaitEventDetector::window_mean(uint32_t at, uint32_t end, const Vec3& axis, RateWindow& w) const {
-  constexpr double half = kPeakWindowS / 2;
+real GaitEventDetector::window_mean(uint32_t at, uint32_t end, const Vec3& axis, RateWindow& w) const {
+  constexpr double half = double(kPeakWindowS) / 2;
   const double t = held_id(at).t_s;
   while (w.lead != end + 1 && held_id(w.lead).t_s - t <= half) {
-    w.sum += double(held_id(w.lead).gyro_b.dot(axis));
+    w.sum += held_id(w.lead).gyro_b.dot(axis);
     ++w.n;
     ++w.lead;
   }
   while (w.trail != at && t - held_id(w.trail).t_s > half) {
-    w.sum -= double(held_id(w.trail).gyro_b.dot(axis));
+    w.sum -= held_id(w.trail).gyro_b.dot(axis);
     --w.n;
     ++w.trail;
   }
-  return w.n > 0 ? w.sum / double(w.n) : 0;
+  return w.n > 0 ? w.sum / real(w.n) : real(0);
 }
 
 void GaitEventDetector::find_events(const Pose& pose_now) {
@@ -216,9 +233,9 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
   RateWindow window;
   window.trail = window.lead = newest - oldest;
   uint32_t peak = oldest;
-  double peak_mean = window_mean(newest - oldest, newest - last, axis, window);
+  real peak_mean = window_mean(newest - oldest, newest - last, axis, window);
   for (uint32_t age = oldest; age-- > last;) {
-    const double m = window_mean(newest - age, newest - last, axis, window);
+    const real m = window_mean(newest - age, newest - last, axis, window);
     if (m > peak_mean) peak = age, peak_mean = m;
   }
   swing_peak_ = peak_mean;
@@ -381,7 +398,7 @@ bool GaitEventDetector::search_step() {
     }
     case Stage::kPeak: {
       if (q.at != q.last) {
-        const double m = window_mean(++q.at, q.last, q.axis, q.window);
+        const real m = window_mean(++q.at, q.last, q.axis, q.window);
         if (m > q.peak_mean) q.peak = q.at, q.peak_mean = m;
         return true;
       }

@@ -32,6 +32,9 @@
 //   foot slap, which ring through the sensor for several samples and scatter in time.
 // - Mid-stance: the sample of the least angular rate of the stance before the swing (the foot
 //   flat and still), the stride-start event of gaitmap's stride definition.
+// - A flagged swing without a swing (shorter than min_swing_s or under min_swing_rate_radps)
+//   that turned the foot by min_pivot_turn_rad about the stance's vertical is a turn's pivot: a
+//   row with turn_pivot set, the flag's times as its events; without the turn, no row.
 // Every event is causal: a stride is final ic_after_s after the flag's stance, a few tenths of a
 // second after its initial contact. Without a crossing the flag's own stance time is used.
 // The searches run while the stance waits for ic_after_s: from the sample the flag's stance
@@ -74,6 +77,10 @@ struct GaitEventSettings {
   /// rate is below the foot's; a foot's walking swing peaks at several rad/s, lower in a turn or
   /// the last step, still over 1 rad/s
   real min_swing_rate_radps = real(0.87);
+  /// rad, a flagged swing without a swing (min_swing_s, min_swing_rate_radps) that turns the foot
+  /// more than this about the stance's vertical is a turn's pivot (GaitStride::turn_pivot): 20
+  /// deg, well above the sway of a standing foot; a U-turn's steps turn it by 45-90 deg each
+  real min_pivot_turn_rad = real(0.35);
   /// The searches spread over the samples the stance waits for (kWorkPerSample a sample);
   /// false: all at the sample the stride becomes final (the same events, one costly sample)
   bool spread_search = true;
@@ -97,6 +104,10 @@ struct GaitStride {
   real lateral_excursion_m = 0;  ///< m, the swing's farthest horizontal distance from the line p_start_w-p_end_w
   real pitch_tc_rad = 0;    ///< rad, the foot's rotation from flat at terminal contact (heel up: negative)
   real pitch_ic_rad = 0;    ///< rad, the same at initial contact (toe up: positive)
+  /// The foot turned on the spot in a turn, without a swing: a row of the strides table that is
+  /// no stride. Its events are the stance flag's (toe off: the flag's swing, heel strike: its
+  /// stance), its pitches NaN.
+  bool turn_pivot = false;
 };
 
 class GaitEventDetector {
@@ -113,7 +124,7 @@ class GaitEventDetector {
   /// at 15 Hz, the band the foot's motion in walking stays within (Antonsson & Mann 1985,
   /// J. Biomech. 18(1):39), so that the ringing of an impact (a turn's pivot, a step into
   /// standing) is not taken for the swing's peak.
-  static constexpr double kPeakWindowS = 1.0 / 15.0;
+  static constexpr real kPeakWindowS = real(1.0 / 15.0);
 
   explicit GaitEventDetector(const GaitEventSettings& settings = {}) : settings_(settings) {}
 
@@ -144,7 +155,7 @@ class GaitEventDetector {
   /// A centred window over held ids (the sum of the sagittal rate from `trail` to `lead` - 1).
   struct RateWindow {
     uint32_t trail = 0, lead = 0, n = 0;
-    double sum = 0;
+    real sum = 0;
   };
   struct Search {
     Stage stage = Stage::kNone;
@@ -159,7 +170,7 @@ class GaitEventDetector {
     double angle_at_oldest = 0;           ///< ... up to `oldest` (the pitch pass resumes there)
     uint32_t peak = 0, push = 0, reversal = 0, tc = 0;
     RateWindow window;      ///< the peak pass: the rate's centred mean
-    double peak_mean = 0;   ///< ... at the peak
+    real peak_mean = 0;     ///< ... at the peak
     real push_rate = 0;
     real rate_at = 0;       ///< the heel-strike pass: the rate at `at`
     bool ic_found = false;
@@ -192,7 +203,7 @@ class GaitEventDetector {
   Vec3 swing_axis(uint32_t flat, uint32_t oldest, uint32_t last) const;
   /// The centred mean of the rate about `axis` over kPeakWindowS at id `at`, the ids up to `end`
   /// (`at` going forward, `w` started with trail = lead = the first id).
-  double window_mean(uint32_t at, uint32_t end, const Vec3& axis, RateWindow& w) const;
+  real window_mean(uint32_t at, uint32_t end, const Vec3& axis, RateWindow& w) const;
 
   GaitEventSettings settings_;
   Held ring_[kCapacity];
@@ -212,8 +223,11 @@ class GaitEventDetector {
   Vec3 p_quiet_w_;            ///< the pose at the quiet sample
   Quat q_quiet_b_to_w_;       ///< the attitude at the quiet sample
   real max_z_m_ = 0;          ///< highest position of the swing so far
+  real swing_turn_rad_ = 0;   ///< rad, the swing's rotation about the stance's vertical so far
+  double t_last_s_ = 0;       ///< s, the previous finite sample
+  uint64_t swing_flag_sample_ = 0, stance_flag_sample_ = 0;
   real swing_m_[6] = {};      ///< sum of g g^T over the swing (xx, xy, xz, yy, yz, zz)
-  double swing_peak_ = 0;     ///< rad/s, the pending swing's rate peak (its centred mean)
+  real swing_peak_ = 0;       ///< rad/s, the pending swing's rate peak (its centred mean)
   GaitStride pending_;
   GaitStride stride_;
   uint32_t strides_ = 0;
