@@ -22,28 +22,29 @@ using core::real;
 /// Solves P y = b for symmetric positive definite P (Cholesky); false if P is not.
 bool cholesky_solve(const EskfMatrix& P, const EskfVector& b, EskfVector* y) {
   constexpr int N = kEskfStates;
-  double l[N][N] = {};
+  double l[N][N];
+  double inv[N];  // 1 / l[j][j]: one division a column instead of one an entry
   for (int j = 0; j < N; ++j) {
     double d = P.a[j][j];
     for (int k = 0; k < j; ++k) d -= l[j][k] * l[j][k];
     if (!(d > 0)) return false;
-    l[j][j] = std::sqrt(d);
+    inv[j] = 1 / std::sqrt(d);
     for (int i = j + 1; i < N; ++i) {
       double s = P.a[i][j];
       for (int k = 0; k < j; ++k) s -= l[i][k] * l[j][k];
-      l[i][j] = s / l[j][j];
+      l[i][j] = s * inv[j];
     }
   }
   double z[N];
   for (int i = 0; i < N; ++i) {
     double s = b.a[i][0];
     for (int k = 0; k < i; ++k) s -= l[i][k] * z[k];
-    z[i] = s / l[i][i];
+    z[i] = s * inv[i];
   }
   for (int i = N - 1; i >= 0; --i) {
     double s = z[i];
     for (int k = i + 1; k < N; ++k) s -= l[k][i] * z[k];
-    z[i] = s / l[i][i];
+    z[i] = s * inv[i];
   }
   for (int i = 0; i < N; ++i) y->a[i][0] = real(z[i]);
   return true;

@@ -156,7 +156,7 @@ bool GaitEventDetector::finish_stride(uint64_t index, const Pose& pose) {
   return true;
 }
 
-Vec3 GaitEventDetector::swing_axis(uint32_t flat, uint32_t oldest, uint32_t last) const {
+Vec3 GaitEventDetector::swing_axis(uint32_t flat, uint32_t last) const {
   // Principal eigenvector of the swing's sum of g g^T (g without its component along the
   // stance's vertical, so that a turning step still gives its pitch axis) by power iteration, started from the
   // column of the largest diagonal term (never orthogonal to the dominant axis in practice).
@@ -225,7 +225,7 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
   pending_.ic_sample = sample_of(held(last));
   uint32_t flat = oldest;  // mid-stance, or the oldest held sample if it is older
   while (flat + 1 < count_ && held(flat + 1).t_s >= pending_.t_ms_s) ++flat;
-  const Vec3 axis = swing_axis(flat, oldest, last);
+  const Vec3 axis = swing_axis(flat, last);
   if (axis.squared_norm() == 0) return;
   auto rate = [this, &axis](uint32_t age) { return held(age).gyro_b.dot(axis); };
   // The swing's peak: of the rate's centred mean, in ids (as the spread search goes).

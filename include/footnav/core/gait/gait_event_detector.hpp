@@ -200,7 +200,7 @@ class GaitEventDetector {
                      const Pose& pose_now);
   void start_stance_at(const ImuSample& s, uint64_t index, const Pose& pose);
   bool finish_stride(uint64_t index, const Pose& pose);  ///< true: a stride, in stride_
-  Vec3 swing_axis(uint32_t flat, uint32_t oldest, uint32_t last) const;
+  Vec3 swing_axis(uint32_t flat, uint32_t last) const;
   /// The centred mean of the rate about `axis` over kPeakWindowS at id `at`, the ids up to `end`
   /// (`at` going forward, `w` started with trail = lead = the first id).
   real window_mean(uint32_t at, uint32_t end, const Vec3& axis, RateWindow& w) const;
