@@ -43,6 +43,11 @@ RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeli
     return result_of_tracked(recording, samples, pipeline::track(samples, options));
   }
   // The ceiling of any detector: the trial's stored stance through the same filter.
+  if (recording.format != "pyshoe-mat") {
+    out.error = recording.path.string() + ": stance=labels: format " + recording.format +
+                " stores no stance labels (pyshoe's Vicon trials, pyshoe-mat, do)";
+    return out;
+  }
   Result<std::vector<uint8_t>> labels = read_pyshoe_stance_labels(recording.path);
   if (!labels) {
     out.error = "stance=labels: " + labels.error;
