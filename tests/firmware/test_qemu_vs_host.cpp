@@ -306,29 +306,23 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
   footnav::core::PaperTracker paper_adaptive(adaptive);
   compare(run_host(paper_adaptive), parse(text, "paper-adaptive"), "paper-adaptive");
 #if defined(FOOTNAV_FW_HAVE_ESKF)
-  footnav::core::EskfTracker eskf;
-  footnav::fw::WalkGait gait;  // beside the ESKF only, as the image runs it (walk_main.cpp)
-  const WalkRun host_eskf = run_host(eskf, &gait);
-  const WalkRun fw_eskf = parse(text, "eskf");
-  compare(host_eskf, fw_eskf, "eskf");
-  compare_strides(host_eskf, fw_eskf);
+  // Each ESKF run of the image with the gait analysis beside it, as walk_main.cpp runs them.
+  auto compare_eskf = [&](const footnav::core::EskfTrackerSettings& settings, const char* name) {
+    footnav::core::EskfTracker eskf(settings);
+    footnav::fw::WalkGait gait;
+    const WalkRun host = run_host(eskf, &gait);
+    const WalkRun fw = parse(text, name);
+    compare(host, fw, name);
+    compare_strides(host, fw);
+  };
+  compare_eskf({}, "eskf");
   footnav::core::EskfTrackerSettings before;
   before.use_rolling_contact = false;  // the ESKF before the contact updates, as the image builds it
   before.use_yaw_rate_update = false;
-  footnav::core::EskfTracker eskf_before(before);
-  footnav::fw::WalkGait gait_before;
-  const WalkRun host_before = run_host(eskf_before, &gait_before);
-  const WalkRun fw_before = parse(text, "eskf-without-contact");
-  compare(host_before, fw_before, "eskf-without-contact");
-  compare_strides(host_before, fw_before);
+  compare_eskf(before, "eskf-without-contact");
   footnav::core::EskfTrackerSettings device;
   device.filter.covariance_interval_s = 0.018;  // "eskf-device", as the image builds it
-  footnav::core::EskfTracker eskf_device(device);
-  footnav::fw::WalkGait gait_device;
-  const WalkRun host_device = run_host(eskf_device, &gait_device);
-  const WalkRun fw_device = parse(text, "eskf-device");
-  compare(host_device, fw_device, "eskf-device");
-  compare_strides(host_device, fw_device);
+  compare_eskf(device, "eskf-device");
 #endif
 #endif
 }
