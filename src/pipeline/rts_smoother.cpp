@@ -67,12 +67,6 @@ EskfVector transition_transpose_times(const core::EskfTransition& tr, const Eskf
   return z;
 }
 
-}  // namespace
-
-void RtsSmoother::FreeChunk::operator()(Record* p) const { std::free(p); }
-
-namespace {
-
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
 void pack(const EskfMatrix& m, real* upper) {
@@ -104,6 +98,8 @@ bool same_covariance(const EskfMatrix& a, const EskfMatrix& b) {
 }
 
 }  // namespace
+
+void RtsSmoother::FreeChunk::operator()(Record* p) const { std::free(p); }
 
 void RtsSmoother::push(const core::Eskf& f) {
   if (size_ == chunks_.size() * kChunk) {

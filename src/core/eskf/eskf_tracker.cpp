@@ -53,8 +53,6 @@ void EskfTracker::reset() {
   step_first_sample_ = 0;
   vz_max_ = vz_min_ = 0;
   inconsistent_s_ = 0;
-  last_stance_sample_ = 0;
-  stance_seen_ = false;
   stance_update_dt_s_ = 0;
   stance_s_ = 0;
   step_pending_ = false;
@@ -70,19 +68,18 @@ void EskfTracker::initialise() {
   level_ref_valid_ = true;
   level_ref_z_m_ = 0;
   level_active_ = true;  // the start-up stance is the height reference
+  stance_update_dt_s_ = stance_s_ = 0;  // the start-up stance's updates begin here
 }
 
-void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real sample_dt_s, bool first_stance_sample) {
+void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real sample_dt_s, bool stance_begins,
+                                 bool first_stance_sample) {
   const EskfTrackerSettings& st = settings_;
   const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   const bool quiet = zd.statistic < st.zupt_threshold_ratio * zd.threshold;
   if (st.use_magnetometer) mag_sample(s, sample_dt_s, quiet);
   // The updates on a stance's first sample, then once stance_update_interval_s (at the sample
   // nearest its end), each for the stance time since the last.
-  const uint64_t index = samples_ - 1;
-  const bool continues = stance_seen_ && index == last_stance_sample_ + 1;
-  stance_seen_ = true;
-  last_stance_sample_ = index;
+  const bool continues = !stance_begins;
   stance_update_dt_s_ = continues ? stance_update_dt_s_ + sample_dt_s : sample_dt_s;
   stance_s_ = continues ? stance_s_ + sample_dt_s : sample_dt_s;
   if (continues && !first_stance_sample && stance_s_ > kStanceEverySample_s &&
@@ -334,6 +331,7 @@ TrackerOutput EskfTracker::push_stance(const ImuSample& in, const bool* given_st
       pivot_.add(w_w, accel_w, dt, in_swing_);
     }
     bool first_stance_sample = false;
+    const bool stance_begins = in_swing_;
     if (in_swing_) {
       in_swing_ = false;
       const Vec3 moved = filter_.p_w() - swing_start_w_;
@@ -377,7 +375,7 @@ TrackerOutput EskfTracker::push_stance(const ImuSample& in, const bool* given_st
         }
       }
     }
-    stance_updates(s, w_w, dt, first_stance_sample);
+    stance_updates(s, w_w, dt, stance_begins, first_stance_sample);
     if (first_stance_sample) {
       pending_step_.heading_rad = filter_.q_b_to_w().to_euler().yaw;
       step_pending_ = true;

@@ -6,15 +6,6 @@ namespace footnav::core {
 
 namespace {
 
-/// u^T P_pp u for the position block of P.
-real position_variance_along(const EskfMatrix& P, const Vec3& u) {
-  const real v[3] = {u.x, u.y, u.z};
-  real s = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) s += v[i] * P.a[kEskfP + i][kEskfP + j] * v[j];
-  return s;
-}
-
 EskfVector position_row(const Vec3& u) {
   EskfVector h;
   h.a[kEskfP + 0][0] = u.x;
@@ -110,8 +101,8 @@ bool SeparationConstraint::apply(EskfTracker* left, EskfTracker* right, const Pa
   if (g > diag_.max_before) diag_.max_before = g;
   const Vec3 n_w = gradient(d_w, g);  // n = dg/dd
   const Vec3 n_right = -frame.rotate_inverse(n_w);  // d/d(p_right) of -R p_right
-  const real var_left = position_variance_along(left->filter().covariance(), n_w);
-  const real var_right = position_variance_along(right->filter().covariance(), n_right);
+  const real var_left = left->filter().variance_along(kEskfP, n_w);
+  const real var_right = right->filter().variance_along(kEskfP, n_right);
   const real r = settings_.distance_std_m * settings_.distance_std_m * n_w.squared_norm();
   const real residual = 1 - g;
   const bool ok_left = left->external_update(position_row(n_w), residual, r + var_right);

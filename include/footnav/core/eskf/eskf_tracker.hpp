@@ -124,7 +124,8 @@ class EskfTracker {
  private:
   TrackerOutput push_stance(const ImuSample& sample, const bool* given_stance);
   void initialise();
-  void stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s, bool first_stance_sample);
+  /// A stance sample's updates; stance_begins: its first sample after a swing.
+  void stance_updates(const ImuSample& s, const Vec3& w_w, real dt_s, bool stance_begins, bool first_stance_sample);
   /// A stance sample's reading: into the walk's calibration, then into the stance's field.
   void mag_sample(const ImuSample& s, real dt_s, bool quiet_stance);
   /// At the end of a stance (t_s): its compass verdict and, when trusted, the heading update.
@@ -161,8 +162,6 @@ class EskfTracker {
   uint64_t step_first_sample_ = 0;
   real vz_max_ = 0, vz_min_ = 0;
   real inconsistent_s_ = 0;    ///< s of stance with the ZUPT finding the foot moving
-  uint64_t last_stance_sample_ = 0;  ///< the last sample stance_updates() saw ...
-  bool stance_seen_ = false;          ///< ... if any
   real stance_update_dt_s_ = 0;       ///< s of stance since the last stance updates
   real stance_s_ = 0;                 ///< s of the current stance (stance_updates()' samples)
   bool step_pending_ = false;  ///< a step waits for the end of its stance
