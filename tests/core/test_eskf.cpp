@@ -369,3 +369,27 @@ TEST(RollingPivot, FindsTheSensorHeightOverTheContact) {
 
 }  // namespace
 }  // namespace footnav::core
+
+// A gyro set to +-250 deg/s clips the swing's pitch rate on every stride: the attitude misses
+// that rotation. Told the range, the tracker takes the clipped readings as attitude noise and
+// the zero-velocity updates correct it; the walk ends nearer the truth than without.
+TEST(EskfTracker, AKnownGyroRangeTurnsClippedReadingsIntoAttitudeNoise) {
+  footnav::sim::SensorModelSettings sensor;
+  sensor.gyro.full_scale_dps = 250;
+  const auto sim = footnav::sim::simulate("rectangle", 3, 200, sensor);
+  ASSERT_TRUE(sim.ok()) << sim.error;
+  ASSERT_GT(sim.simulation.diagnostics.gyro_saturated, 100u);  // the walk does clip
+  EskfTrackerSettings told;
+  told.gyro_clip.range_rad_s = real(250 * kDegToRad);
+  EskfTracker blind, knowing(told);
+  Pose a, b;
+  for (const ImuSample& s : sim.simulation.samples) {
+    a = blind.push(s).pose;
+    b = knowing.push(s).pose;
+  }
+  EXPECT_EQ(blind.diagnostics().clipped_rates, 0u);
+  EXPECT_GT(knowing.diagnostics().clipped_rates, sim.simulation.diagnostics.gyro_saturated / 2);
+  const Vec3 truth = sim.simulation.truth.back().p_w - sim.simulation.truth.front().p_w;
+  const double blind_error = (a.p_w - truth).norm(), knowing_error = (b.p_w - truth).norm();
+  EXPECT_LT(knowing_error, 0.5 * blind_error) << blind_error << " m without the range, " << knowing_error << " with it";
+}

@@ -150,6 +150,8 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("min_step_length_m", s.min_step_length_m);
   v("in_place_position_std_m", s.in_place_position_std_m);
   v("in_place_max_displacement_m", s.in_place_max_displacement_m);
+  v("gyro_range_rad_s", s.gyro_clip.range_rad_s);
+  v("clipped_rate_std_rad_s", s.clipped_rate_std_rad_s);
   v("relevel_velocity_mps", s.relevel_velocity_mps);
   v("relevel_after_s", s.relevel_after_s);
   v("init_duration_s", s.init_duration_s);

@@ -234,6 +234,13 @@ void Eskf::add_variance_along(int offset, const Vec3& u, real var) {
     for (int j = 0; j < 3; ++j) P_.a[offset + i][offset + j] += var * c[i] * c[j];
 }
 
+void Eskf::add_process_variance_along(int offset, const Vec3& u, real var) {
+  add_variance_along(offset, u, var);
+  const real c[3] = {u.x, u.y, u.z};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) P_prior_.a[offset + i][offset + j] += var * c[i] * c[j];
+}
+
 bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
   // With R diagonal the three components are independent measurements, so three scalar
   // updates in sequence give the batch update's P and dx (up to rounding): no 3x3 inverse, no

@@ -291,6 +291,17 @@ TrackerOutput EskfTracker::push_stance(const ImuSample& in, const bool* given_st
   }
   const Vec3 p_before_w = last_pose_.p_w;
   filter_.predict(s.accel_b, s.gyro_b, dt);
+  if (const uint8_t clipped = clipped_axes(s.gyro_b, settings_.gyro_clip)) {
+    // The rotation a clipped axis missed: unknown, as attitude noise about that axis.
+    const real sd = settings_.clipped_rate_std_rad_s * dt;
+    for (int k = 0; k < 3; ++k) {
+      if (!(clipped & (1u << k))) continue;
+      Vec3 axis_b;
+      axis_b[k] = 1;
+      filter_.add_process_variance_along(kEskfTheta, filter_.q_b_to_w().rotate(axis_b), sd * sd);
+      ++diag_.clipped_rates;
+    }
+  }
   out.dt_s = dt;
   out.advanced = true;
 

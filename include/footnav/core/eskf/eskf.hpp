@@ -102,6 +102,10 @@ class Eskf {
   void add_variance(int index, real var);
   /// Adds var * u u^T to the 3x3 block at `offset`: uncertainty along one direction (|u| = 1).
   void add_variance_along(int offset, const Vec3& u, real var);
+  /// add_variance_along as process noise of the last prediction beyond the model's (a clipped
+  /// reading's unknown rotation): the prior has it too, as if predict() had added it. Before
+  /// any update of the sample.
+  void add_process_variance_along(int offset, const Vec3& u, real var);
   /// u^T P u of the 3x3 block at `offset`: the variance along one direction (|u| = 1).
   real variance_along(int offset, const Vec3& u) const;
 

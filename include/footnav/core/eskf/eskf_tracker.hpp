@@ -17,6 +17,7 @@
 #include "footnav/core/eskf/dominant_directions.hpp"
 #include "footnav/core/eskf/mag_heading.hpp"
 #include "footnav/core/eskf/rolling_pivot.hpp"
+#include "footnav/core/sensors/gyro_clip.hpp"
 #include "footnav/core/sensors/mag_calibration.hpp"
 #include "footnav/core/sensors/walk_mag_calibration.hpp"
 #include "footnav/core/tracker/sample.hpp"
@@ -65,6 +66,8 @@ struct EskfTrackerSettings {
   real min_step_length_m = real(0);          ///< m: a swing moving the foot less (horizontally) is not a step
   real in_place_position_std_m = real(0.01); ///< m: sigma of the zero-displacement update after a swing in place
   real in_place_max_displacement_m = real(0.2);  ///< m: a swing in place that integrated this far is a step after all (0: no limit)
+  GyroClipSettings gyro_clip;                ///< the gyro's range: readings at it are clipped (gyro_clip.hpp)
+  real clipped_rate_std_rad_s = real(3);     ///< rad/s: the rate a clipped reading missed, as attitude noise (docs/eskf.md)
   real relevel_velocity_mps = real(0.05);    ///< m/s: ZUPTs finding the foot faster than this ...
   real relevel_after_s = real(1.0);          ///< s: ... for this long of stance re-level the filter (attitude_resets)
   real init_duration_s = real(0.5);          ///< s of stillness averaged for the initial attitude
@@ -79,6 +82,7 @@ struct EskfTrackerDiagnostics {
   uint32_t stance_without_zupt = 0;  ///< stance samples above zupt_threshold_ratio * threshold
   uint32_t level_aids = 0;    ///< height pseudo-measurements applied
   uint32_t yaw_rate_updates = 0;  ///< heading-rate updates applied
+  uint32_t clipped_rates = 0; ///< gyro axis readings taken as clipped (gyro_clip.hpp)
   real pivot_height_m = 0;    ///< m: the sensor's height over the rolling contact, as estimated
   uint32_t mag_heading_updates = 0;  ///< compass heading updates applied
   uint32_t dominant_direction_updates = 0;  ///< heading updates from steps along a dominant direction
