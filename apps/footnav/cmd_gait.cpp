@@ -33,7 +33,9 @@ struct GaitArgs {
 
 /// The lines printed for the walk: the parameters a gait report leads with.
 void print_walk(const pipeline::BoutSummary& walk, size_t bouts) {
-  fmt::print("strides {}  bouts {}\n", walk.strides, bouts);
+  fmt::print("strides {}  bouts {}", walk.strides, bouts);
+  if (walk.turn_pivots > 0) fmt::print("  turn pivots {} (no strides)", walk.turn_pivots);
+  fmt::print("\n");
   struct Shown {
     const char* name;
     const char* label;

@@ -29,8 +29,8 @@ def gait(recording, accel=None, gyro=None, mag=None, method=_core.DEFAULT_METHOD
 
     Returns a dict: one (K,) numpy array per column of the strides CSV, in its order (stride,
     bout, t_ms_s, t_tc_s, t_ic_s, ms_sample, tc_sample, ic_sample, stride_time_s, ...,
-    pitch_tc_rad; int64 counts and sample indices, float64 SI values with NaN where a stride
-    has no value); "bouts", a list of {"bout", "strides", "t_start_s", "t_end_s",
+    pitch_tc_rad, turn_pivot; int64 counts, sample indices and turn_pivot, float64 SI values
+    with NaN where a stride has no value); "bouts", a list of {"bout", "strides", "turn_pivots", "t_start_s", "t_end_s",
     "parameters": {name: {"n", "mean", "sd", "cv"}}}; "walk", the same over the whole walk (None
     without strides). With as_frame=True (needs pandas): a DataFrame of the
     strides, the same columns, with frame.attrs["bouts"] and frame.attrs["walk"].

@@ -13,7 +13,7 @@ import footnav
 from conftest import recording
 
 # The CSV's integer columns; the others are printed with 6 decimals (1 us, 1 um, 1 urad).
-INTEGER_COLUMNS = ("stride", "bout", "ms_sample", "tc_sample", "ic_sample")
+INTEGER_COLUMNS = ("stride", "bout", "ms_sample", "tc_sample", "ic_sample", "turn_pivot")
 SUMMARIES = ("bouts", "walk")
 
 CASES = [

@@ -18,6 +18,7 @@ std::vector<core::GaitStride> detect_gait_strides(const std::vector<core::ImuSam
 GaitEventTimes event_times(const std::vector<core::GaitStride>& strides) {
   GaitEventTimes t;
   for (const core::GaitStride& s : strides) {
+    if (s.turn_pivot) continue;  // no stride: its times are the stance flag's
     t.ic_s.push_back(s.t_ic_s);
     t.tc_s.push_back(s.t_tc_s);
   }

@@ -6,7 +6,7 @@
 namespace footnav::io {
 
 bool is_integer_stride_column(std::string_view name) {
-  return name == "stride" || name == "bout" || (name.size() > 7 && name.substr(name.size() - 7) == "_sample");
+  return name == "stride" || name == "bout" || name == "turn_pivot" || (name.size() > 7 && name.substr(name.size() - 7) == "_sample");
 }
 
 namespace {

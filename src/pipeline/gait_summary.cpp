@@ -10,7 +10,7 @@ namespace {
 BoutSummary summarize(uint32_t bout, const std::vector<const core::MeasuredStride*>& strides) {
   BoutSummary b;
   b.bout = bout;
-  b.strides = uint32_t(strides.size());
+  for (const core::MeasuredStride* s : strides) (s->events.turn_pivot ? b.turn_pivots : b.strides) += 1;
   if (strides.empty()) return b;
   b.t_start_s = strides.front()->events.t_ms_s;
   b.t_end_s = strides.back()->events.t_ic_s;
@@ -22,6 +22,7 @@ BoutSummary summarize(uint32_t bout, const std::vector<const core::MeasuredStrid
   });
   std::vector<std::vector<double>> values(b.parameters.size());
   for (const core::MeasuredStride* s : strides) {
+    if (s->events.turn_pivot) continue;  // no stride
     size_t field = 0;
     core::visit_stride(s->events, s->parameters, [&](const char*, double v) {
       const int k = column[field++];
@@ -53,6 +54,7 @@ nlohmann::json bout_json(const BoutSummary& b) {
   nlohmann::json j;
   j["bout"] = b.bout;
   j["strides"] = b.strides;
+  j["turn_pivots"] = b.turn_pivots;
   j["t_start_s"] = b.t_start_s;
   j["t_end_s"] = b.t_end_s;
   nlohmann::json params = nlohmann::json::object();
@@ -65,7 +67,7 @@ nlohmann::json bout_json(const BoutSummary& b) {
 }  // namespace
 
 bool is_stride_parameter(const std::string& name) {
-  if (name == "stride" || name == "bout") return false;
+  if (name == "stride" || name == "bout" || name == "turn_pivot") return false;
   if (name.rfind("t_", 0) == 0) return false;
   return name.size() < 7 || name.compare(name.size() - 7, 7, "_sample") != 0;
 }

@@ -34,7 +34,7 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
 const char* const kStrideColumns =
     "stride,bout,t_ms_s,t_tc_s,t_ic_s,ms_sample,tc_sample,ic_sample,stride_time_s,stance_time_s,swing_time_s,"
     "stance_share,swing_share,cadence_steps_per_min,stride_length_m,gait_speed_mps,height_change_m,max_lift_m,"
-    "lateral_excursion_m,turning_angle_rad,pitch_ic_rad,pitch_tc_rad";
+    "lateral_excursion_m,turning_angle_rad,pitch_ic_rad,pitch_tc_rad,turn_pivot";
 
 struct Walk {
   const char* path;  ///< under the datasets folder

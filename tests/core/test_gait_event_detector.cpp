@@ -213,3 +213,46 @@ TEST(GaitEventDetector, StepIntoStandingLandsFlat) {
   EXPECT_NEAR(got[0].t_ic_s, 1.45, 0.005);
   EXPECT_LT(got[0].pitch_tc_rad, 0);
 }
+
+namespace {
+
+// A flagged movement at 100 Hz, the foot flat, turning about the vertical (the sensor's z)
+// only: `turn_rad` over 0.4 s from t = 1 s, the flag's stance again at 1.5 s.
+std::vector<GaitStride> turn_on_the_spot(double turn_rad) {
+  GaitEventDetector d;
+  std::vector<GaitStride> out;
+  for (int i = 0; i < 250; ++i) {
+    ImuSample s;
+    s.t_s = i * 0.01;
+    const double u = s.t_s - 1.0;
+    const bool moving = u >= 0 && u < 0.5;
+    s.gyro_b = {0, 0, real(u >= 0 && u < 0.4 ? turn_rad / 0.4 : 0.0)};
+    s.accel_b = {0, 0, real(9.81)};
+    Pose p;
+    p.stance = !moving;
+    if (d.update(s, p)) out.push_back(d.stride());
+  }
+  return out;
+}
+
+}  // namespace
+
+// A turn's pivot: the foot turns a quarter round without a swing. A row that is no stride, at
+// the stance flag's times; a foot that shifts by a few degrees gives no row.
+TEST(GaitEventDetector, PivotWithoutSwingIsMarkedNotCounted) {
+  const std::vector<GaitStride> pivot = turn_on_the_spot(1.57);
+  ASSERT_EQ(pivot.size(), 1u);
+  EXPECT_TRUE(pivot[0].turn_pivot);
+  EXPECT_NEAR(pivot[0].t_tc_s, 1.0, 1e-9);
+  EXPECT_NEAR(pivot[0].t_ic_s, 1.5, 1e-9);
+  EXPECT_TRUE(std::isnan(pivot[0].pitch_tc_rad));
+  EXPECT_TRUE(std::isnan(pivot[0].pitch_ic_rad));
+  EXPECT_TRUE(turn_on_the_spot(0.1).empty());
+  // A swing is no pivot, and one under min_swing_rate_radps (a shuffle) gives no row.
+  const auto swing = [](double u) { return hump(u, 0, 0.15, -6) + hump(u, 0.15, 0.45, 2.5); };
+  const std::vector<GaitStride> step = one_swing(swing, 0.12, 0.7);
+  ASSERT_EQ(step.size(), 1u);
+  EXPECT_FALSE(step[0].turn_pivot);
+  const auto shuffle = [](double u) { return hump(u, 0, 0.15, -0.5) + hump(u, 0.15, 0.45, 0.6); };
+  EXPECT_TRUE(one_swing(shuffle, 0.12, 0.7).empty());
+}

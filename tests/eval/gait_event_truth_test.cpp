@@ -111,8 +111,8 @@ TEST(GaitEventTruth, ManifestField) {
 }
 
 // Replay of a real Xsens walk: the detector behind the default method against its annotation.
-// Bounds a little beyond today's figures on this walk (F1 0.86, |timing| IC 56 ms, TC 20 ms,
-// stride time 24 ms; docs/metrics.md), so that a regression fails.
+// Bounds a little beyond today's figures on this walk (F1 0.94, recall 0.91, |timing| IC 18 ms,
+// TC 20 ms, stride time 25 ms; docs/metrics.md), so that a regression fails.
 TEST(GaitEventReplay, XsensWalkMatchesItsAnnotatedFootsteps) {
   if (!testing::have_data()) GTEST_SKIP() << "no shared recordings at " << testing::data_dir() << ": set FOOTNAV_DATA";
   const auto manifest = read_manifest(testing::data_dir() / "manifest.json");
@@ -127,13 +127,15 @@ TEST(GaitEventReplay, XsensWalkMatchesItsAnnotatedFootsteps) {
     const double* v = find_metric(res.metrics, name);
     return v == nullptr ? -1.0 : *v;
   };
-  EXPECT_GE(metric("gait_events_f1"), 0.80);
-  EXPECT_GE(metric("gait_events_recall"), 0.80);
-  EXPECT_LE(metric("ic_timing_median_abs_s"), 0.070);
+  EXPECT_GE(metric("gait_events_f1"), 0.90);
+  EXPECT_GE(metric("gait_events_recall"), 0.85);
+  EXPECT_LE(metric("ic_timing_median_abs_s"), 0.030);
   EXPECT_LE(metric("tc_timing_median_abs_s"), 0.030);
   EXPECT_LE(metric("stride_time_mae_s"), 0.030);
-  // The initial contact comes before the annotated one (docs/metrics.md): a sign flip fails.
-  EXPECT_LT(metric("ic_timing_bias_s"), 0.0);
+  // This slow walk's feet hover before they land: the heel strike is the crossing before the
+  // impact, within a sample or two of the annotated one (+1 ms median; it was the first crossing,
+  // 55 ms early). A flipped swing axis puts it a swing away.
+  EXPECT_LE(std::fabs(metric("ic_timing_bias_s")), 0.030);
 }
 
 // A copy of a real Xsens walk in a scratch folder, its annotation rewritten by `edit` (the

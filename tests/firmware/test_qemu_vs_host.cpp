@@ -194,7 +194,7 @@ double stride_tolerance(const std::string& name, double walked_m) {
       {"stride_time_s", 2 * period_s}, {"stance_time_s", 2 * period_s}, {"swing_time_s", 2 * period_s},
       // two periods of a stride of ~1 s
       {"stance_share", 0.015}, {"swing_share", 0.015}, {"cadence_steps_per_min", 2.0},
-      {"turning_angle_rad", 0.02}, {"pitch_ic_rad", 0.05}, {"pitch_tc_rad", 0.05}};
+      {"turning_angle_rad", 0.02}, {"pitch_ic_rad", 0.05}, {"pitch_tc_rad", 0.05}, {"turn_pivot", 0}};
   if (const auto it = fixed.find(name); it != fixed.end()) return it->second;
   if (name == "gait_speed_mps") return position_m + 0.02;  // m over ~1 s, and the time's share
   return position_m;  // stride length, height change, lift, lateral excursion

@@ -23,7 +23,8 @@ struct ParameterStats {
 
 struct BoutSummary {
   uint32_t bout = 0;  ///< 1-based; 0: the whole walk
-  uint32_t strides = 0;
+  uint32_t strides = 0;      ///< not counting the turn pivots
+  uint32_t turn_pivots = 0;  ///< rows that are a turn's pivot, no stride (not in the parameters)
   double t_start_s = 0;  ///< s, mid-stance before its first stride
   double t_end_s = 0;    ///< s, initial contact of its last stride
   std::vector<ParameterStats> parameters;

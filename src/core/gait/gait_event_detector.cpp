@@ -62,6 +62,8 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
   if (search_.stage != Stage::kNone && !(s.t_s > t_stance_flag_s_)) search_.regular = false;
 
   const real rate = s.gyro_b.norm();
+  const double dt = s.t_s - t_last_s_;
+  t_last_s_ = s.t_s;
   bool emitted = false;
   switch (phase_) {
     case Phase::kLanding:
@@ -89,6 +91,8 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
       if (!seen_stance_) break;  // moving from the start: no stance to begin a stride from
       phase_ = Phase::kSwing;
       t_swing_flag_s_ = s.t_s;
+      swing_flag_sample_ = index;
+      swing_turn_rad_ = 0;
       for (real& m : swing_m_) m = 0;
       pending_ = GaitStride{};
       pending_.t_ms_s = t_quiet_s_;
@@ -100,7 +104,9 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
     case Phase::kSwing:
       if (!stance) {
         if (pose.p_w.z > max_z_m_) max_z_m_ = pose.p_w.z;
-        const Vec3 g = s.gyro_b - up_b_ * s.gyro_b.dot(up_b_);  // the heading's turn left out
+        const real turn_rate = s.gyro_b.dot(up_b_);
+        if (dt > 0) swing_turn_rad_ += turn_rate * real(dt);
+        const Vec3 g = s.gyro_b - up_b_ * turn_rate;  // the heading's turn left out
         swing_m_[0] += g.x * g.x;
         swing_m_[1] += g.x * g.y;
         swing_m_[2] += g.x * g.z;
@@ -111,6 +117,7 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
       if (stance) {
         phase_ = Phase::kLanding;
         t_stance_flag_s_ = s.t_s;
+        stance_flag_sample_ = index;
         start_stance_at(s, index, pose);
         if (settings_.spread_search) start_search();  // the swing is all held now
       }
@@ -128,7 +135,18 @@ bool GaitEventDetector::update(const ImuSample& s, const Pose& pose) {
 bool GaitEventDetector::finish_stride(uint64_t index, const Pose& pose) {
   finish_search(pose);
   search_.stage = Stage::kNone;
-  if (!(pending_.t_ic_s - pending_.t_tc_s >= double(settings_.min_swing_s))) return false;
+  const bool swing = pending_.t_ic_s - pending_.t_tc_s >= double(settings_.min_swing_s) &&
+                     swing_peak_ >= settings_.min_swing_rate_radps;
+  // No swing: a pivot if the foot turned, else a shuffle (no row).
+  pending_.turn_pivot = !swing && std::fabs(swing_turn_rad_) >= settings_.min_pivot_turn_rad;
+  if (!swing && !pending_.turn_pivot) return false;
+  if (pending_.turn_pivot) {  // no swing rotation to refine the flag's times from
+    pending_.t_tc_s = t_swing_flag_s_;
+    pending_.t_ic_s = t_stance_flag_s_;
+    pending_.tc_sample = swing_flag_sample_;
+    pending_.ic_sample = stance_flag_sample_;
+    pending_.pitch_tc_rad = pending_.pitch_ic_rad = real(NAN);
+  }
   pending_.index = ++strides_;
   pending_.final_sample = index;
   pending_.p_end_w = pose.p_w;
@@ -178,7 +196,24 @@ Vec3 GaitEventDetector::swing_axis(uint32_t flat, uint32_t last) const {
   return keep ? v : v * real(-1);
 }
 
+real GaitEventDetector::window_mean(uint32_t at, uint32_t end, const Vec3& axis, RateWindow& w) const {
+  constexpr double half = double(kPeakWindowS) / 2;
+  const double t = held_id(at).t_s;
+  while (w.lead != end + 1 && held_id(w.lead).t_s - t <= half) {
+    w.sum += held_id(w.lead).gyro_b.dot(axis);
+    ++w.n;
+    ++w.lead;
+  }
+  while (w.trail != at && t - held_id(w.trail).t_s > half) {
+    w.sum -= held_id(w.trail).gyro_b.dot(axis);
+    --w.n;
+    ++w.trail;
+  }
+  return w.n > 0 ? w.sum / real(w.n) : real(0);
+}
+
 void GaitEventDetector::find_events(const Pose& pose_now) {
+  swing_peak_ = 0;
   pending_.t_tc_s = t_swing_flag_s_;
   pending_.t_ic_s = t_stance_flag_s_;
   // Ages count back from the newest sample: the swing runs from `oldest` down to `last`.
@@ -193,9 +228,17 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
   const Vec3 axis = swing_axis(flat, last);
   if (axis.squared_norm() == 0) return;
   auto rate = [this, &axis](uint32_t age) { return held(age).gyro_b.dot(axis); };
+  // The swing's peak: of the rate's centred mean, in ids (as the spread search goes).
+  const uint32_t newest = stored_ - 1;
+  RateWindow window;
+  window.trail = window.lead = newest - oldest;
   uint32_t peak = oldest;
-  for (uint32_t age = oldest; age-- > last;)
-    if (rate(age) > rate(peak)) peak = age;
+  real peak_mean = window_mean(newest - oldest, newest - last, axis, window);
+  for (uint32_t age = oldest; age-- > last;) {
+    const real m = window_mean(newest - age, newest - last, axis, window);
+    if (m > peak_mean) peak = age, peak_mean = m;
+  }
+  swing_peak_ = peak_mean;
   // Terminal contact: the push-off's rate minimum, then the acceleration peak up to the swing's peak.
   uint32_t push = oldest;
   for (uint32_t age = oldest; age-- > peak + 1;)
@@ -208,20 +251,30 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
     if (held(age).accel_norm > held(tc).accel_norm) tc = age;
   pending_.t_tc_s = held(tc).t_s;
   pending_.tc_sample = sample_of(held(tc));
-  // Initial contact: the first downward crossing after the peak.
+  // Initial contact: the last downward crossing after the peak that comes before the impact
+  // (the largest acceleration norm after the peak), else the first after it.
   uint32_t ic = last;
+  bool found = false, crossed = false;
+  uint32_t cross = 0;
+  real impact = -1;
   for (uint32_t age = peak; age-- > 0;) {
-    const real r0 = rate(age + 1);
-    const real r1 = rate(age);
-    if (r0 >= 0 && r1 < 0) {
-      const Held& before = held(age + 1);
-      const Held& h = held(age);
-      const double f = double(r0 / (r0 - r1));
-      pending_.t_ic_s = before.t_s + f * (h.t_s - before.t_s);
-      pending_.ic_sample = sample_of(h);
-      ic = age;
-      break;
+    if (rate(age + 1) >= 0 && rate(age) < 0) {
+      crossed = true;
+      cross = age;
+      if (!found) found = true, ic = age;
     }
+    if (held(age).accel_norm > impact) {
+      impact = held(age).accel_norm;
+      if (crossed) found = true, ic = cross;
+    }
+  }
+  if (found) {
+    const real r0 = rate(ic + 1), r1 = rate(ic);
+    const Held& before = held(ic + 1);
+    const Held& h = held(ic);
+    const double f = double(r0 / (r0 - r1));
+    pending_.t_ic_s = before.t_s + f * (h.t_s - before.t_s);
+    pending_.ic_sample = sample_of(h);
   }
   measure_swing(flat, oldest, last, axis, tc, ic, pose_now);
 }
@@ -338,14 +391,15 @@ bool GaitEventDetector::search_step() {
       }
       q.measure = true;
       q.peak = q.at = q.oldest;
-      q.peak_rate = rate(q.peak);
+      q.window.trail = q.window.lead = q.oldest;
+      q.peak_mean = window_mean(q.oldest, q.last, q.axis, q.window);
       q.stage = Stage::kPeak;
       return true;
     }
     case Stage::kPeak: {
       if (q.at != q.last) {
-        const real r = rate(++q.at);
-        if (r > q.peak_rate) q.peak = q.at, q.peak_rate = r;
+        const real m = window_mean(++q.at, q.last, q.axis, q.window);
+        if (m > q.peak_mean) q.peak = q.at, q.peak_mean = m;
         return true;
       }
       q.push = q.at = q.oldest;
@@ -379,6 +433,7 @@ bool GaitEventDetector::search_step() {
         return true;
       }
       q.at = q.peak;  // the crossing search: ids after the peak
+      q.rate_at = rate(q.peak);
       q.ic = q.last;
       q.pitch_at = q.oldest;  // the pitch pass: from `oldest`, where the sign pass left it
       q.pitch = q.angle_at_oldest;
@@ -390,30 +445,30 @@ bool GaitEventDetector::search_step() {
       return true;
     }
     case Stage::kHeelStrike: {
-      if (!q.ic_found && q.at != stored_ - 1) {  // the first downward crossing after the peak
-        const uint32_t id = q.at + 1;
-        const real r0 = rate(q.at), r1 = rate(id);
-        q.at = id;
-        if (r0 >= 0 && r1 < 0) {
-          q.ic_found = true;
-          q.ic = id;
-        }
-        return true;
+      // The pitch pass up to the crossing search, then both a sample at a time up to the newest:
+      // the crossings after the peak and the impact (find_events() says which crossing is taken).
+      const bool scan = q.pitch_at == q.at;
+      if (scan && q.at == stored_ - 1) return false;  // waits for the next sample
+      const uint32_t id = ++q.pitch_at;
+      const Held& h = held_id(id);
+      q.pitch += double(h.gyro_b.dot(q.axis)) * (h.t_s - held_id(id - 1).t_s);
+      if (id == q.tc) q.tc_pitched = true, q.pitch_tc = q.pitch;
+      if (id == q.last) q.pitch_at_last = q.pitch;
+      if (!scan) return true;
+      const real r0 = q.rate_at, r1 = rate(id);
+      q.at = id;
+      q.rate_at = r1;
+      if (r0 >= 0 && r1 < 0) {
+        q.crossed = true;
+        q.cross = id;
+        q.pitch_cross = q.pitch;
+        if (!q.ic_found) q.ic_found = true, q.ic = id, q.pitch_ic = q.pitch;
       }
-      // The pitch up to the crossing, or (none yet) up to where the search has looked.
-      const uint32_t upto = q.ic_found ? q.ic : q.at;
-      if (q.pitch_at != upto) {
-        const uint32_t id = ++q.pitch_at;
-        const Held& h = held_id(id);
-        q.pitch += double(h.gyro_b.dot(q.axis)) * (h.t_s - held_id(id - 1).t_s);
-        if (id == q.tc) q.tc_pitched = true, q.pitch_tc = q.pitch;
-        if (id == q.last) q.pitch_at_last = q.pitch;
-        if (q.ic_found && id == q.ic) q.ic_pitched = true, q.pitch_ic = q.pitch;
-        return true;
+      if (h.accel_norm > q.impact) {
+        q.impact = h.accel_norm;
+        if (q.crossed) q.ic_found = true, q.ic = q.cross, q.pitch_ic = q.pitch_cross;
       }
-      if (!q.ic_found) return false;  // waits for the next sample
-      q.stage = Stage::kDone;
-      return false;
+      return true;
     }
     case Stage::kNone:
     case Stage::kDone: return false;
@@ -433,7 +488,9 @@ void GaitEventDetector::finish_search(const Pose& pose_now) {
   pending_.t_ic_s = t_stance_flag_s_;
   pending_.tc_sample = sample_of(held_id(q.oldest));
   pending_.ic_sample = sample_of(held_id(q.last));
+  swing_peak_ = 0;
   if (!q.measure) return;
+  swing_peak_ = q.peak_mean;
   pending_.t_tc_s = held_id(q.tc).t_s;
   pending_.tc_sample = sample_of(held_id(q.tc));
   if (q.ic_found) {
@@ -445,7 +502,7 @@ void GaitEventDetector::finish_search(const Pose& pose_now) {
     pending_.ic_sample = sample_of(h);
   }
   pending_.pitch_tc_rad = q.tc_pitched ? real(q.pitch_tc) : real(0);
-  pending_.pitch_ic_rad = q.ic_found ? (q.ic_pitched ? real(q.pitch_ic) : real(0)) : real(q.pitch_at_last);
+  pending_.pitch_ic_rad = q.ic_found ? real(q.pitch_ic) : real(q.pitch_at_last);
   const uint32_t newest = stored_ - 1;
   lateral_excursion(newest - q.oldest, newest - q.last, pose_now);
 }

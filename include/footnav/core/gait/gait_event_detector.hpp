@@ -12,19 +12,29 @@
 //   the integrated rate's first extreme (the toe-up pitch at heel strike comes after it), is
 //   negative; of a swing with one extreme only (a step into standing lands flat), that one. No
 //   mounting rotation is needed.
+// - The swing's peak: the largest centred mean of the sagittal rate over kPeakWindowS (the
+//   swing's rotation is slow, an impact's ringing is not); a swing whose peak is under
+//   min_swing_rate_radps is none (a shuffle, the foot shifting while standing).
 // - Terminal contact: the peak of the acceleration norm between the push-off's rate extreme (the
 //   most negative sagittal rate before the swing's peak: the foot pitching about the toe) and the
 //   end of that heel-up rotation (the rate's upward zero crossing). The toe's last push is the
 //   largest specific force of that interval; the rate minimum alone comes tens of ms early on
 //   the Xsens annotations, the zero crossing tens of ms late. Further on, the swing's own
 //   deceleration can be larger than the push.
-// - Initial contact: the first downward zero crossing of the sagittal rate after the swing's
-//   peak, linearly interpolated: the swing's rotation stops when the heel lands (the end of the
+// - Initial contact: a downward zero crossing of the sagittal rate after the swing's peak,
+//   linearly interpolated: the swing's rotation stops when the heel lands (the end of the
 //   swing rotation as heel strike, cf. Salarian et al. 2004, IEEE TBME 51(8):1434; Mariani et al.
-//   2010, J. Biomech. 43(15):2999). It precedes the impact peaks of the foot slap, which ring
-//   through the sensor for several samples and scatter in time.
+//   2010, J. Biomech. 43(15):2999). Of the crossings, the last before the impact (the largest
+//   acceleration norm after the peak, the heel strike's transient: Whittle 1999, Gait Posture
+//   10(3):264), else the first after it: in a turn or a step into standing the foot's rotation
+//   slows to nothing before it lands and the rate wavers about zero, in straight walking the
+//   first crossing is the one before the impact. The crossing precedes the impact peaks of the
+//   foot slap, which ring through the sensor for several samples and scatter in time.
 // - Mid-stance: the sample of the least angular rate of the stance before the swing (the foot
 //   flat and still), the stride-start event of gaitmap's stride definition.
+// - A flagged swing without a swing (shorter than min_swing_s or under min_swing_rate_radps)
+//   that turned the foot by min_pivot_turn_rad about the stance's vertical is a turn's pivot: a
+//   row with turn_pivot set, the flag's times as its events; without the turn, no row.
 // Every event is causal: a stride is final ic_after_s after the flag's stance, a few tenths of a
 // second after its initial contact. Without a crossing the flag's own stance time is used.
 // The searches run while the stance waits for ic_after_s: from the sample the flag's stance
@@ -62,6 +72,15 @@ struct GaitEventSettings {
   /// s, a shorter swing (toe off to heel strike) is a shuffle, no stride: a walking swing lasts
   /// some 0.35-0.45 s, a running one over 0.25 s (Novacheck, Gait Posture 7:77, 1998)
   real min_swing_s = real(0.15);
+  /// rad/s, a swing whose sagittal rate peaks lower (its mean over kPeakWindowS) is none: 50 deg/s,
+  /// the mid-swing peak threshold on the shank of Salarian et al. 2004 (IEEE TBME 51(8):1434), whose
+  /// rate is below the foot's; a foot's walking swing peaks at several rad/s, lower in a turn or
+  /// the last step, still over 1 rad/s
+  real min_swing_rate_radps = real(0.87);
+  /// rad, a flagged swing without a swing (min_swing_s, min_swing_rate_radps) that turns the foot
+  /// more than this about the stance's vertical is a turn's pivot (GaitStride::turn_pivot): 20
+  /// deg, well above the sway of a standing foot; a U-turn's steps turn it by 45-90 deg each
+  real min_pivot_turn_rad = real(0.35);
   /// The searches spread over the samples the stance waits for (kWorkPerSample a sample);
   /// false: all at the sample the stride becomes final (the same events, one costly sample)
   bool spread_search = true;
@@ -85,6 +104,10 @@ struct GaitStride {
   real lateral_excursion_m = 0;  ///< m, the swing's farthest horizontal distance from the line p_start_w-p_end_w
   real pitch_tc_rad = 0;    ///< rad, the foot's rotation from flat at terminal contact (heel up: negative)
   real pitch_ic_rad = 0;    ///< rad, the same at initial contact (toe up: positive)
+  /// The foot turned on the spot in a turn, without a swing: a row of the strides table that is
+  /// no stride. Its events are the stance flag's (toe off: the flag's swing, heel strike: its
+  /// stance), its pitches NaN.
+  bool turn_pivot = false;
 };
 
 class GaitEventDetector {
@@ -97,6 +120,11 @@ class GaitEventDetector {
   /// Steps of the searches done per sample while the stance waits (a step: one held sample
   /// visited, or one power iteration of the swing's axis).
   static constexpr uint32_t kWorkPerSample = 24;
+  /// s, the swing's rate peak is that of its centred mean over this: a boxcar with its first null
+  /// at 15 Hz, the band the foot's motion in walking stays within (Antonsson & Mann 1985,
+  /// J. Biomech. 18(1):39), so that the ringing of an impact (a turn's pivot, a step into
+  /// standing) is not taken for the swing's peak.
+  static constexpr real kPeakWindowS = real(1.0 / 15.0);
 
   explicit GaitEventDetector(const GaitEventSettings& settings = {}) : settings_(settings) {}
 
@@ -124,6 +152,11 @@ class GaitEventDetector {
   /// The searches of one stride, in stages, on held samples named by id (the count of held
   /// samples before it, stored_ - 1 the newest).
   enum class Stage : uint8_t { kNone, kAxis, kSign, kPeak, kPush, kReversal, kToeOff, kHeelStrike, kDone };
+  /// A centred window over held ids (the sum of the sagittal rate from `trail` to `lead` - 1).
+  struct RateWindow {
+    uint32_t trail = 0, lead = 0, n = 0;
+    real sum = 0;
+  };
   struct Search {
     Stage stage = Stage::kNone;
     bool measure = false;   ///< the axis is not zero: pitch and lateral excursion are measured
@@ -136,13 +169,20 @@ class GaitEventDetector {
     uint32_t low_at = 0, high_at = 0;     ///< ... and the ids of its extremes (their order gives the sign)
     double angle_at_oldest = 0;           ///< ... up to `oldest` (the pitch pass resumes there)
     uint32_t peak = 0, push = 0, reversal = 0, tc = 0;
-    real peak_rate = 0, push_rate = 0;
+    RateWindow window;      ///< the peak pass: the rate's centred mean
+    real peak_mean = 0;     ///< ... at the peak
+    real push_rate = 0;
+    real rate_at = 0;       ///< the heel-strike pass: the rate at `at`
     bool ic_found = false;
     uint32_t ic = 0;        ///< id of the heel-strike crossing (or `last`)
+    bool crossed = false;   ///< a downward crossing seen after the peak ...
+    uint32_t cross = 0;     ///< ... the latest, and the pitch there
+    double pitch_cross = 0;
+    real impact = -1;       ///< the largest acceleration norm after the peak so far
     uint32_t pitch_at = 0;  ///< the pitch pass: id integrated up to
     double pitch = 0;       ///< its angle there (signed axis)
     double pitch_tc = 0, pitch_ic = 0;
-    bool tc_pitched = false, ic_pitched = false;
+    bool tc_pitched = false;
     double pitch_at_last = 0;
   };
 
@@ -161,6 +201,9 @@ class GaitEventDetector {
   void start_stance_at(const ImuSample& s, uint64_t index, const Pose& pose);
   bool finish_stride(uint64_t index, const Pose& pose);  ///< true: a stride, in stride_
   Vec3 swing_axis(uint32_t flat, uint32_t last) const;
+  /// The centred mean of the rate about `axis` over kPeakWindowS at id `at`, the ids up to `end`
+  /// (`at` going forward, `w` started with trail = lead = the first id).
+  real window_mean(uint32_t at, uint32_t end, const Vec3& axis, RateWindow& w) const;
 
   GaitEventSettings settings_;
   Held ring_[kCapacity];
@@ -180,7 +223,11 @@ class GaitEventDetector {
   Vec3 p_quiet_w_;            ///< the pose at the quiet sample
   Quat q_quiet_b_to_w_;       ///< the attitude at the quiet sample
   real max_z_m_ = 0;          ///< highest position of the swing so far
+  real swing_turn_rad_ = 0;   ///< rad, the swing's rotation about the stance's vertical so far
+  double t_last_s_ = 0;       ///< s, the previous finite sample
+  uint64_t swing_flag_sample_ = 0, stance_flag_sample_ = 0;
   real swing_m_[6] = {};      ///< sum of g g^T over the swing (xx, xy, xz, yy, yz, zz)
+  real swing_peak_ = 0;       ///< rad/s, the pending swing's rate peak (its centred mean)
   GaitStride pending_;
   GaitStride stride_;
   uint32_t strides_ = 0;

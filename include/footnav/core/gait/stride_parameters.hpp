@@ -17,7 +17,7 @@
 // - the pitch at both contacts: the foot's rotation from flat about its swing axis (gaitmap's
 //   ic_angle and tc_angle: positive toe up).
 // Figures that need the previous stride (stride, stance times, their shares, cadence, speed) are
-// NaN for the first stride of a bout.
+// NaN for the first stride of a bout, for a turn's pivot and for the stride after one.
 #pragma once
 
 #include <cstdint>
@@ -73,6 +73,7 @@ void visit_stride(const GaitStride& s, const StrideParameters& p, Visit&& visit)
   visit("turning_angle_rad", double(p.turning_angle_rad));
   visit("pitch_ic_rad", double(p.pitch_ic_rad));
   visit("pitch_tc_rad", double(p.pitch_tc_rad));
+  visit("turn_pivot", s.turn_pivot ? 1.0 : 0.0);
 }
 
 }  // namespace footnav::core
