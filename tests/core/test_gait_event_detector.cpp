@@ -161,8 +161,9 @@ namespace {
 // One flagged swing at 100 Hz about the sensor's y axis, the foot still and flat before and
 // after: `rate(u)` the sagittal rate u s after the flag's swing starts, `bump_s` the push's
 // peak of specific force, the flag's stance from `stance_s` on.
+// `turn_radps` a rate about the vertical (the sensor's z) over the flagged swing.
 template <class Rate>
-std::vector<GaitStride> one_swing(Rate rate, double bump_s, double stance_s) {
+std::vector<GaitStride> one_swing(Rate rate, double bump_s, double stance_s, double turn_radps = 0) {
   GaitEventDetector d;
   std::vector<GaitStride> out;
   const double t0 = 1.0;
@@ -171,7 +172,7 @@ std::vector<GaitStride> one_swing(Rate rate, double bump_s, double stance_s) {
     s.t_s = i * 0.01;
     const double u = s.t_s - t0;
     const bool moving = u >= 0 && u < stance_s;
-    s.gyro_b = {0, real(moving ? rate(u) : 0.0), 0};
+    s.gyro_b = {0, real(moving ? rate(u) : 0.0), real(moving ? turn_radps : 0.0)};
     s.accel_b = {0, 0, real(9.81 + (std::fabs(u - bump_s) < 0.005 ? 6.0 : 0.0))};
     Pose p;
     p.stance = !moving;
@@ -255,4 +256,36 @@ TEST(GaitEventDetector, PivotWithoutSwingIsMarkedNotCounted) {
   EXPECT_FALSE(step[0].turn_pivot);
   const auto shuffle = [](double u) { return hump(u, 0, 0.15, -0.5) + hump(u, 0.15, 0.45, 0.6); };
   EXPECT_TRUE(one_swing(shuffle, 0.12, 0.7).empty());
+}
+
+// A spin turn's step: the foot pivots on its ball, turning 2.1 rad about the vertical while its
+// heel rises 0.38 rad and comes half down (a swing by its rate, 1.5 rad/s forward), so the
+// heel is still up at the rate's crossing. A turn pivot, not a stride. The same turn with a
+// step that lands toe up is a stride (a step turn), and the same heel-up landing without the
+// turn too (a step onto the forefoot: stairs down).
+TEST(GaitEventDetector, SpinOnTheBallOfTheFootIsAPivot) {
+  const auto spin = [](double u) {
+    return hump(u, 0, 0.15, -4) + hump(u, 0.15, 0.35, 1.5) + hump(u, 0.35, 0.45, -0.3);
+  };
+  const std::vector<GaitStride> pivot = one_swing(spin, 0.12, 0.7, 3.0);
+  ASSERT_EQ(pivot.size(), 1u);
+  EXPECT_TRUE(pivot[0].turn_pivot);
+  EXPECT_NEAR(pivot[0].t_tc_s, 1.0, 1e-9);  // the stance flag's times
+  EXPECT_NEAR(pivot[0].t_ic_s, 1.7, 1e-9);
+  EXPECT_TRUE(std::isnan(pivot[0].pitch_ic_rad));
+
+  const std::vector<GaitStride> forefoot = one_swing(spin, 0.12, 0.7);
+  ASSERT_EQ(forefoot.size(), 1u);
+  EXPECT_FALSE(forefoot[0].turn_pivot);
+  EXPECT_NEAR(forefoot[0].t_ic_s, 1.35, 0.005);
+  EXPECT_LT(forefoot[0].pitch_ic_rad, -0.1);  // heel up at the contact
+
+  const auto step = [](double u) {
+    return hump(u, 0, 0.12, -2) + hump(u, 0.12, 0.48, 3) + hump(u, 0.48, 0.63, -4);
+  };
+  const std::vector<GaitStride> turning_step = one_swing(step, 0.09, 0.7, 3.0);
+  ASSERT_EQ(turning_step.size(), 1u);
+  EXPECT_FALSE(turning_step[0].turn_pivot);
+  EXPECT_NEAR(turning_step[0].t_ic_s, 1.48, 0.005);
+  EXPECT_GT(turning_step[0].pitch_ic_rad, 0);
 }

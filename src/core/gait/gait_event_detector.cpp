@@ -1,6 +1,8 @@
 #include "footnav/core/gait/gait_event_detector.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace footnav::core {
 
@@ -137,8 +139,13 @@ bool GaitEventDetector::finish_stride(uint64_t index, const Pose& pose) {
   search_.stage = Stage::kNone;
   const bool swing = pending_.t_ic_s - pending_.t_tc_s >= double(settings_.min_swing_s) &&
                      swing_peak_ >= settings_.min_swing_rate_radps;
+  const bool turned = std::fabs(swing_turn_rad_) >= settings_.min_pivot_turn_rad;
+  // A spin on the ball of the foot: it turned more about the vertical than it pitched, and its
+  // heel was still up where the heel strike was found (a step lands toe up, on the heel).
+  const bool spin = swing && turned && std::fabs(swing_turn_rad_) > swing_pitch_range_ &&
+                    pending_.pitch_ic_rad < real(-kMinPitchRad);
   // No swing: a pivot if the foot turned, else a shuffle (no row).
-  pending_.turn_pivot = !swing && std::fabs(swing_turn_rad_) >= settings_.min_pivot_turn_rad;
+  pending_.turn_pivot = spin || (!swing && turned);
   if (!swing && !pending_.turn_pivot) return false;
   if (pending_.turn_pivot) {  // no swing rotation to refine the flag's times from
     pending_.t_tc_s = t_swing_flag_s_;
@@ -156,7 +163,7 @@ bool GaitEventDetector::finish_stride(uint64_t index, const Pose& pose) {
   return true;
 }
 
-Vec3 GaitEventDetector::swing_axis(uint32_t flat, uint32_t last) const {
+Vec3 GaitEventDetector::swing_axis(uint32_t flat, uint32_t last, real* pitch_range) const {
   // Principal eigenvector of the swing's sum of g g^T (g without its component along the
   // stance's vertical, so that a turning step still gives its pitch axis) by power iteration, started from the
   // column of the largest diagonal term (never orthogonal to the dominant axis in practice).
@@ -193,6 +200,7 @@ Vec3 GaitEventDetector::swing_axis(uint32_t flat, uint32_t last) const {
   // lands flat, its only excursion the heel-up one, which is then the larger.
   const bool both_sides = -low >= kMinPitchRad && high >= kMinPitchRad;
   const bool keep = both_sides ? low_age >= high_age : -low >= high;
+  *pitch_range = real(high - low);
   return keep ? v : v * real(-1);
 }
 
@@ -213,7 +221,7 @@ real GaitEventDetector::window_mean(uint32_t at, uint32_t end, const Vec3& axis,
 }
 
 void GaitEventDetector::find_events(const Pose& pose_now) {
-  swing_peak_ = 0;
+  swing_peak_ = swing_pitch_range_ = 0;
   pending_.t_tc_s = t_swing_flag_s_;
   pending_.t_ic_s = t_stance_flag_s_;
   // Ages count back from the newest sample: the swing runs from `oldest` down to `last`.
@@ -225,7 +233,7 @@ void GaitEventDetector::find_events(const Pose& pose_now) {
   pending_.ic_sample = sample_of(held(last));
   uint32_t flat = oldest;  // mid-stance, or the oldest held sample if it is older
   while (flat + 1 < count_ && held(flat + 1).t_s >= pending_.t_ms_s) ++flat;
-  const Vec3 axis = swing_axis(flat, last);
+  const Vec3 axis = swing_axis(flat, last, &swing_pitch_range_);
   if (axis.squared_norm() == 0) return;
   auto rate = [this, &axis](uint32_t age) { return held(age).gyro_b.dot(axis); };
   // The swing's peak: of the rate's centred mean, in ids (as the spread search goes).
@@ -489,6 +497,7 @@ void GaitEventDetector::finish_search(const Pose& pose_now) {
   pending_.tc_sample = sample_of(held_id(q.oldest));
   pending_.ic_sample = sample_of(held_id(q.last));
   swing_peak_ = 0;
+  swing_pitch_range_ = real(q.high - q.low);
   if (!q.measure) return;
   swing_peak_ = q.peak_mean;
   pending_.t_tc_s = held_id(q.tc).t_s;

@@ -34,7 +34,13 @@
 //   flat and still), the stride-start event of gaitmap's stride definition.
 // - A flagged swing without a swing (shorter than min_swing_s or under min_swing_rate_radps)
 //   that turned the foot by min_pivot_turn_rad about the stance's vertical is a turn's pivot: a
-//   row with turn_pivot set, the flag's times as its events; without the turn, no row.
+//   row with turn_pivot set, the flag's times as its events; without the turn, no row. So is a
+//   spin on the ball of the foot: a swing that turned the foot by min_pivot_turn_rad, more than
+//   the sagittal rotation's range (highest less lowest pitch from mid-stance), and whose heel is
+//   still up (pitch under -kMinPitchRad, 3 deg) at the heel strike found. A step lands on its
+//   heel, toe up (Perry 1992), a step turn's too; the spin turn's "ipsilateral pivot" turns the
+//   foot in the transverse plane on its forefoot (Taylor, Dabnichki & Strike 2005, Hum. Mov.
+//   Sci. 24(4):558; Hase & Stein 1999, J. Neurophysiol. 81(6):2914).
 // Every event is causal: a stride is final ic_after_s after the flag's stance, a few tenths of a
 // second after its initial contact. Without a crossing the flag's own stance time is used.
 // The searches run while the stance waits for ic_after_s: from the sample the flag's stance
@@ -78,8 +84,9 @@ struct GaitEventSettings {
   /// the last step, still over 1 rad/s
   real min_swing_rate_radps = real(0.87);
   /// rad, a flagged swing without a swing (min_swing_s, min_swing_rate_radps) that turns the foot
-  /// more than this about the stance's vertical is a turn's pivot (GaitStride::turn_pivot): 20
-  /// deg, well above the sway of a standing foot; a U-turn's steps turn it by 45-90 deg each
+  /// more than this about the stance's vertical is a turn's pivot (GaitStride::turn_pivot), and
+  /// so is a swing that turns it more than this and than it pitches, landing heel up (a spin):
+  /// 20 deg, well above the sway of a standing foot; a U-turn's steps turn it by 45-90 deg each
   real min_pivot_turn_rad = real(0.35);
   /// The searches spread over the samples the stance waits for (kWorkPerSample a sample);
   /// false: all at the sample the stride becomes final (the same events, one costly sample)
@@ -104,9 +111,9 @@ struct GaitStride {
   real lateral_excursion_m = 0;  ///< m, the swing's farthest horizontal distance from the line p_start_w-p_end_w
   real pitch_tc_rad = 0;    ///< rad, the foot's rotation from flat at terminal contact (heel up: negative)
   real pitch_ic_rad = 0;    ///< rad, the same at initial contact (toe up: positive)
-  /// The foot turned on the spot in a turn, without a swing: a row of the strides table that is
-  /// no stride. Its events are the stance flag's (toe off: the flag's swing, heel strike: its
-  /// stance), its pitches NaN.
+  /// The foot turned on the spot in a turn, without a swing or spinning on its forefoot: a row
+  /// of the strides table that is no stride. Its events are the stance flag's (toe off: the
+  /// flag's swing, heel strike: its stance), its pitches NaN.
   bool turn_pivot = false;
 };
 
@@ -200,7 +207,7 @@ class GaitEventDetector {
                      const Pose& pose_now);
   void start_stance_at(const ImuSample& s, uint64_t index, const Pose& pose);
   bool finish_stride(uint64_t index, const Pose& pose);  ///< true: a stride, in stride_
-  Vec3 swing_axis(uint32_t flat, uint32_t last) const;
+  Vec3 swing_axis(uint32_t flat, uint32_t last, real* pitch_range) const;  ///< pitch_range: of the sign pass
   /// The centred mean of the rate about `axis` over kPeakWindowS at id `at`, the ids up to `end`
   /// (`at` going forward, `w` started with trail = lead = the first id).
   real window_mean(uint32_t at, uint32_t end, const Vec3& axis, RateWindow& w) const;
@@ -228,6 +235,7 @@ class GaitEventDetector {
   uint64_t swing_flag_sample_ = 0, stance_flag_sample_ = 0;
   real swing_m_[6] = {};      ///< sum of g g^T over the swing (xx, xy, xz, yy, yz, zz)
   real swing_peak_ = 0;       ///< rad/s, the pending swing's rate peak (its centred mean)
+  real swing_pitch_range_ = 0;  ///< rad, its sagittal rotation from mid-stance: highest less lowest pitch
   GaitStride pending_;
   GaitStride stride_;
   uint32_t strides_ = 0;
