@@ -86,21 +86,27 @@ constexpr double kMaxDoubleSupportS = 2.0;   ///< s: a longer double support is 
 
 std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& right) {
   std::vector<PairStep> out;
+  // The strides of each foot, without the turn pivots (rows that are no stride: the foot turned
+  // on the spot, its contacts the stance flag's): no step, and no walking direction or toe off.
+  std::vector<const core::GaitStride*> strides[2];
   const TrackResult* feet[2] = {&left, &right};
+  for (int k = 0; k < 2; ++k)
+    for (const core::MeasuredStride& s : feet[k]->strides)
+      if (!s.events.turn_pivot) strides[k].push_back(&s.events);
   for (int k = 0; k < 2; ++k) {
-    const TrackResult& self = *feet[k];
-    const TrackResult& other = *feet[1 - k];
+    const std::vector<const core::GaitStride*>& self = strides[k];
+    const std::vector<const core::GaitStride*>& other = strides[1 - k];
     size_t previous = 0;  // the other foot's strides that landed before this contact
-    TrackAt other_at(other.poses);  // this foot's contacts come in time order
-    for (size_t si = 0; si < self.strides.size(); ++si) {
-      const core::MeasuredStride& s = self.strides[si];
+    TrackAt other_at(feet[1 - k]->poses);  // this foot's contacts come in time order
+    for (size_t si = 0; si < self.size(); ++si) {
+      const core::GaitStride& s = *self[si];
       PairStep p;
       p.foot = core::Foot(k);
-      p.stride = s.events.index;
-      p.t_ic_s = s.events.t_ic_s;
-      while (previous < other.strides.size() && other.strides[previous].events.t_ic_s < s.events.t_ic_s) ++previous;
+      p.stride = s.index;
+      p.t_ic_s = s.t_ic_s;
+      while (previous < other.size() && other[previous]->t_ic_s < s.t_ic_s) ++previous;
       // The walking direction: this stride and the other foot's last one, when they agree.
-      const core::Vec3 d = s.events.p_end_w - s.events.p_start_w;
+      const core::Vec3 d = s.p_end_w - s.p_start_w;
       const double len = std::hypot(double(d.x), double(d.y));
       double ux = 0, uy = 0;
       if (len > kMinStrideM) {
@@ -108,7 +114,7 @@ std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& rig
         uy = d.y / len;
       }
       if (len > kMinStrideM && previous > 0) {
-        const core::GaitStride& o = other.strides[previous - 1].events;
+        const core::GaitStride& o = *other[previous - 1];
         const core::Vec3 e = o.p_end_w - o.p_start_w;
         const double elen = std::hypot(double(e.x), double(e.y));
         if (elen > kMinStrideM) {
@@ -116,7 +122,7 @@ std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& rig
           p.straight = ux * ox + uy * oy >= kStraightMinCos && si > 0;
           if (p.straight) {
             // ... and this foot's stride before: the walker was not turning.
-            const core::GaitStride& b = self.strides[si - 1].events;
+            const core::GaitStride& b = *self[si - 1];
             const core::Vec3 f = b.p_end_w - b.p_start_w;
             const double flen = std::hypot(double(f.x), double(f.y));
             p.straight = flen > kMinStrideM && (ux * f.x + uy * f.y) / flen >= kStraightMinCos &&
@@ -132,15 +138,15 @@ std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& rig
       // The other foot stands while this one lands: the vector between them, along the
       // walking direction and across it.
       if (len > kMinStrideM) {
-        const core::Vec3 rel = s.events.p_end_w - other_at(s.events.t_ic_s);
+        const core::Vec3 rel = s.p_end_w - other_at(s.t_ic_s);
         p.step_length_m = rel.x * ux + rel.y * uy;
         // Across, to the left: the left foot lands left of the right one.
         const double leftward = -rel.x * uy + rel.y * ux;
         p.stride_width_m = k == 0 ? leftward : -leftward;
       }
       // Double support: until the other foot's first toe off after this contact.
-      for (size_t i = previous; i < other.strides.size(); ++i) {
-        const double dt = other.strides[i].events.t_tc_s - s.events.t_ic_s;
+      for (size_t i = previous; i < other.size(); ++i) {
+        const double dt = other[i]->t_tc_s - s.t_ic_s;
         if (dt <= 0) continue;
         if (dt < kMaxDoubleSupportS) p.double_support_s = dt;  // a longer wait is standing, not walking
         break;

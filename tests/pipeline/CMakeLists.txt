@@ -2,6 +2,7 @@
 footnav_add_test(footnav_pipeline_tests DATA
   clock_alignment_test.cpp
   track_pair_sim_test.cpp
+  pair_steps_test.cpp
   stream_track_test.cpp
   rts_smoother_test.cpp
   contract_test.cpp

@@ -64,7 +64,8 @@ struct PairResult {
 PairResult track_pair(const std::vector<core::ImuSample>& left, const std::vector<core::ImuSample>& right,
                       const PairOptions& options);
 
-/// The steps between the feet from both feet's strides and final poses (in one world, one clock).
+/// The steps between the feet from both feet's strides and final poses (in one world, one clock);
+/// a turn pivot (GaitStride::turn_pivot) is no step, nor a neighbour's walking direction or toe off.
 std::vector<PairStep> pair_steps(const TrackResult& left, const TrackResult& right);
 
 }  // namespace footnav::pipeline
