@@ -168,7 +168,8 @@ void xsens_pairs(const pipeline::TrackOptions& track, double* max_g_out) {
               "legs from parallel, median %.1f deg fused, %.1f deg the left foot alone\n",
               crossed, straight, min_width, max_g, median(angle_fused), median(angle_alone));
   *max_g_out = max_g;
-  // Measured 13 of 503 and -0.108 m: short of "never" (docs/two_feet.md).
+  // Measured 13 of 504 and -0.108 m without the contact updates, 21 of 504 and -0.139 m on the
+  // default (turn pivots are no steps): short of "never" (docs/two_feet.md).
   EXPECT_LE(crossed, straight / 20);
   EXPECT_GE(min_width, -0.15);
   EXPECT_LT(median(angle_fused), median(angle_alone));
