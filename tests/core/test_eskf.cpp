@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "footnav/core/math/conventions.hpp"
 #include "footnav/core/eskf/eskf.hpp"
@@ -147,6 +148,51 @@ TEST(ZeroVelocityDetector, CountsEveryStepOfTheSimulatedWalkAtEveryRate) {
     EskfTracker tracker;
     for (const ImuSample& s : sim.simulation.samples) (void)tracker.push(s);
     EXPECT_EQ(tracker.steps(), uint32_t(sim.simulation.strides.size())) << rate << " Hz";
+  }
+}
+
+// The detector keeps SHOE as running sums over its window (taken again in full every
+// kCapacity samples); the statistic over a copy of the same window, computed afresh, must
+// agree at every sample: a walk with the interval jittered by up to 30 % (the window's length
+// changes), and a window longer than the samples held (the full sums on every sample).
+TEST(ZeroVelocityDetector, RunningShoeSumsEqualTheStatisticOfTheWindow) {
+  const auto sim = footnav::sim::simulate("straight", 7, 200.0);
+  ASSERT_TRUE(sim.ok()) << sim.error;
+  for (real window_s : {real(0.04), real(0.5)}) {
+    ZeroVelocityDetectorSettings settings;
+    settings.window_s = window_s;
+    ZeroVelocityDetector detector(settings);
+    constexpr int kCap = ZeroVelocityDetector::kCapacity;
+    Vec3 a[kCap], w[kCap];
+    real dt[kCap];
+    int held = 0, lengths_seen = 0, last_n = -1, checks = 0;
+    double worst = 0;
+    uint32_t jitter = 12345;
+    for (const ImuSample& s : sim.simulation.samples) {
+      jitter = jitter * 1103515245u + 12345u;
+      const real dt_s = real(0.005) * (real(0.7) + real(0.6) * real((jitter >> 16) & 1023) / real(1023));
+      for (int k = kCap - 1; k > 0; --k) a[k] = a[k - 1], w[k] = w[k - 1], dt[k] = dt[k - 1];
+      a[0] = s.accel_b, w[0] = s.gyro_b, dt[0] = dt_s;  // newest first
+      held = held < kCap ? held + 1 : kCap;
+      (void)detector.update(s.accel_b, s.gyro_b, dt_s);
+      int n = 0;
+      real span = 0;
+      while (n < held && !(n > 0 && span >= window_s)) span += dt[n++];
+      Vec3 wa[kCap], ww[kCap];
+      for (int k = 0; k < n; ++k) wa[k] = a[n - 1 - k], ww[k] = w[n - 1 - k];  // oldest first
+      const double expected = ZeroVelocityDetector::statistic(settings, wa, ww, n);
+      const double got = detector.diagnostics().statistic;
+      // Relative, with 1 (the noise floor's T) as the least scale: the simulation has no noise.
+      worst = std::fmax(worst, std::fabs(got - expected) / (std::fabs(expected) + 1));
+      lengths_seen += n != last_n;
+      last_n = n;
+      ++checks;
+    }
+    std::printf("window %.2f s: %d samples, %d changes of the window's length, worst %.3g\n", double(window_s),
+                checks, lengths_seen, worst);
+    EXPECT_GT(checks, 1000);
+    if (window_s < real(0.1)) EXPECT_GT(lengths_seen, 100);  // the jitter moves the window's length
+    EXPECT_LT(worst, sizeof(real) == 4 ? 1e-2 : 1e-9) << window_s;
   }
 }
 

@@ -27,6 +27,8 @@ ZeroVelocityDetector::ZeroVelocityDetector(const ZeroVelocityDetectorSettings& s
   ln_threshold_min_ = std::log(settings_.threshold_min);
   ln_threshold_max_ = std::log(settings_.threshold_max);
   ln_peak_ratio_ = std::log(settings_.peak_ratio);
+  shoe_weight_a_ = real(1) / (6 * settings_.accel_noise_mps2 * settings_.accel_noise_mps2);
+  shoe_weight_w_ = real(1) / (6 * settings_.gyro_noise_rad_s * settings_.gyro_noise_rad_s);
   reset();
 }
 
@@ -49,6 +51,9 @@ void ZeroVelocityDetector::reset() {
   for (real& f : features_) f = 0;
   candidate_s_ = swing_s_ = 0;
   swing_peak_rate_sq_ = 0;
+  shoe_ref_ = shoe_sum_d_ = Vec3{};
+  shoe_sum_dd_ = shoe_sum_ww_ = 0;
+  shoe_n_ = shoe_since_resum_ = 0;
 }
 
 real ZeroVelocityDetector::statistic(const ZeroVelocityDetectorSettings& s, const Vec3* a,
@@ -101,6 +106,66 @@ real ZeroVelocityDetector::statistic(ZeroVelocityStatistic kind, const ZeroVeloc
   return 0;
 }
 
+void ZeroVelocityDetector::shoe_resum(int n) {
+  shoe_ref_ = accel_[(head_ - 1 + kCapacity) % kCapacity];  // the newest sample
+  shoe_sum_d_ = Vec3{};
+  shoe_sum_dd_ = shoe_sum_ww_ = 0;
+  for (int k = 0; k < n; ++k) {  // oldest first
+    const int idx = (head_ - n + k + kCapacity) % kCapacity;
+    const Vec3 d = accel_[idx] - shoe_ref_;
+    shoe_sum_d_ += d;
+    shoe_sum_dd_ += d.squared_norm();
+    shoe_sum_ww_ += gyro_[idx].squared_norm();
+  }
+  shoe_n_ = n;
+  shoe_since_resum_ = 0;
+}
+
+real ZeroVelocityDetector::shoe_incremental(int n) {
+  // The window moved by the sample that entered (the newest) and the shoe_n_ + 1 - n oldest
+  // that left (n grows by one at most: the window is the newest samples that span window_s).
+  // In full when the sums are old, none are held yet, or a sample that left is overwritten.
+  if (shoe_n_ == 0 || shoe_n_ >= kCapacity || ++shoe_since_resum_ >= kCapacity) {
+    shoe_resum(n);
+  } else {
+    const int newest = (head_ - 1 + kCapacity) % kCapacity;
+    const Vec3 d = accel_[newest] - shoe_ref_;
+    shoe_sum_d_ += d;
+    shoe_sum_dd_ += d.squared_norm();
+    shoe_sum_ww_ += gyro_[newest].squared_norm();
+    for (int k = 0; k < shoe_n_ + 1 - n; ++k) {
+      const int idx = (head_ - 1 - shoe_n_ + k + 2 * kCapacity) % kCapacity;
+      const Vec3 e = accel_[idx] - shoe_ref_;
+      shoe_sum_d_ -= e;
+      shoe_sum_dd_ -= e.squared_norm();
+      shoe_sum_ww_ -= gyro_[idx].squared_norm();
+    }
+    shoe_n_ = n;
+  }
+  // Skog Eq. (8) from the sums: with d_k = a_k - c and u = up - c (up = g mean / |mean|),
+  // sum |a_k - up|^2 = sum |d_k|^2 - 2 u . sum d_k + n |u|^2.
+  const real inv_n = real(1) / real(n);
+  const Vec3 mean = shoe_ref_ + shoe_sum_d_ * inv_n;
+  const real g = kStandardGravity_mps2;
+  const real mean_norm = mean.norm();
+  const Vec3 u = (mean_norm > 0 ? mean * (g / mean_norm) : Vec3{}) - shoe_ref_;
+  real sum_a = shoe_sum_dd_ - real(2) * u.dot(shoe_sum_d_) + real(n) * u.squared_norm();
+  sum_a = sum_a > 0 ? sum_a : real(0);  // a sum of squares, whatever the rounding
+  const real sum_w = shoe_sum_ww_ > 0 ? shoe_sum_ww_ : real(0);
+  return (sum_a * shoe_weight_a_ + sum_w * shoe_weight_w_) * inv_n;
+}
+
+real ZeroVelocityDetector::window_statistic(int n, const Vec3& accel_b, const Vec3& gyro_b, real dt_s) {
+  Vec3 a[kCapacity], w[kCapacity];
+  for (int k = 0; k < n; ++k) {  // oldest first
+    const int idx = (head_ - n + k + kCapacity) % kCapacity;
+    a[k] = accel_[idx];
+    w[k] = gyro_[idx];
+  }
+  return settings_.statistic == ZeroVelocityStatistic::kLearned ? learned_statistic(a, w, n, accel_b, gyro_b, dt_s)
+                                                                : statistic(settings_, a, w, n);
+}
+
 namespace {
 
 /// ln T for the learned features: T below 0.01 (a tenth of the noise floor's) reads as 0.01.
@@ -137,7 +202,6 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   if (count_ < kCapacity) ++count_;
 
   // The newest samples that span window_s (each sample's own dt: rate independent).
-  Vec3 a[kCapacity], w[kCapacity];
   int n = 0;
   real span = 0;
   while (n < count_) {
@@ -146,14 +210,8 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
     span += dt_[idx];
     ++n;
   }
-  for (int k = 0; k < n; ++k) {  // oldest first
-    const int idx = (head_ - n + k + kCapacity) % kCapacity;
-    a[k] = accel_[idx];
-    w[k] = gyro_[idx];
-  }
-  const real T = s.statistic == ZeroVelocityStatistic::kLearned
-                     ? learned_statistic(a, w, n, accel_b, gyro_b, dt_s)
-                     : statistic(s, a, w, n);
+  const real T = s.statistic == ZeroVelocityStatistic::kShoe ? shoe_incremental(n)
+                                                             : window_statistic(n, accel_b, gyro_b, dt_s);
   const real ln_t = std::log(T > real(1e-12) ? T : real(1e-12));
 
   // Threshold: fixed, or adapted to the gait's stance floor and swing peak (ln T).

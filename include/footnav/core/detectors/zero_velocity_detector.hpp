@@ -132,6 +132,22 @@ class ZeroVelocityDetector {
 
   real learned_statistic(const Vec3* a, const Vec3* w, int n, const Vec3& accel_b,
                          const Vec3& gyro_b, real dt_s);
+  /// The other statistics over copies of the newest n samples (oldest first). Not inlined, so
+  /// that the copies' 1.5 kB are on the stack of these statistics only, not of SHOE's update.
+  [[gnu::noinline]] real window_statistic(int n, const Vec3& accel_b, const Vec3& gyro_b, real dt_s);
+
+  /// SHOE over the newest n samples from running sums (the default statistic without copies
+  /// of the window): the sample that entered added, those that left subtracted, the sums
+  /// taken again in full every kCapacity samples so that rounding does not accumulate.
+  real shoe_incremental(int n);
+  void shoe_resum(int n);
+  /// Running sums over the window: sum (a_k - shoe_ref_), sum |a_k - shoe_ref_|^2 (about a
+  /// sample of the window, so that the squares do not hold gravity's 96 (m/s^2)^2 each) and
+  /// sum |w_k|^2; shoe_n_ samples (0: none yet).
+  Vec3 shoe_ref_, shoe_sum_d_;
+  real shoe_sum_dd_ = 0, shoe_sum_ww_ = 0;
+  int shoe_n_ = 0, shoe_since_resum_ = 0;
+  real shoe_weight_a_ = 0, shoe_weight_w_ = 0;  ///< 1 / (6 sigma^2) of the settings, once
 };
 
 }  // namespace footnav::core
