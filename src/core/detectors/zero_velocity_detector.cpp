@@ -54,6 +54,7 @@ void ZeroVelocityDetector::reset() {
   shoe_ref_ = shoe_sum_d_ = Vec3{};
   shoe_sum_dd_ = shoe_sum_ww_ = 0;
   shoe_n_ = shoe_since_resum_ = 0;
+  shoe_inv_n_ = 0;
 }
 
 real ZeroVelocityDetector::statistic(const ZeroVelocityDetectorSettings& s, const Vec3* a,
@@ -118,6 +119,7 @@ void ZeroVelocityDetector::shoe_resum(int n) {
     shoe_sum_ww_ += gyro_[idx].squared_norm();
   }
   shoe_n_ = n;
+  shoe_inv_n_ = real(1) / real(n);
   shoe_since_resum_ = 0;
 }
 
@@ -140,17 +142,21 @@ real ZeroVelocityDetector::shoe_incremental(int n) {
       shoe_sum_dd_ -= e.squared_norm();
       shoe_sum_ww_ -= gyro_[idx].squared_norm();
     }
+    if (n != shoe_n_) shoe_inv_n_ = real(1) / real(n);
     shoe_n_ = n;
   }
-  // Skog Eq. (8) from the sums: with d_k = a_k - c and u = up - c (up = g mean / |mean|),
-  // sum |a_k - up|^2 = sum |d_k|^2 - 2 u . sum d_k + n |u|^2.
-  const real inv_n = real(1) / real(n);
+  // Skog Eq. (8) from the sums: with up = g m / |m| (m the window's mean) the residual splits
+  // into the spread about the mean and the mean's distance from the sphere of radius g,
+  //   sum |a_k - up|^2 = sum |a_k - m|^2 + n (|m| - g)^2,
+  // the spread from the sums about c: sum |d_k|^2 - |sum d_k|^2 / n (d_k = a_k - c).
+  const real inv_n = shoe_inv_n_;
   const Vec3 mean = shoe_ref_ + shoe_sum_d_ * inv_n;
-  const real g = kStandardGravity_mps2;
   const real mean_norm = mean.norm();
-  const Vec3 u = (mean_norm > 0 ? mean * (g / mean_norm) : Vec3{}) - shoe_ref_;
-  real sum_a = shoe_sum_dd_ - real(2) * u.dot(shoe_sum_d_) + real(n) * u.squared_norm();
-  sum_a = sum_a > 0 ? sum_a : real(0);  // a sum of squares, whatever the rounding
+  const real off = mean_norm - kStandardGravity_mps2;
+  real spread = shoe_sum_dd_ - shoe_sum_d_.squared_norm() * inv_n;
+  spread = spread > 0 ? spread : real(0);  // a sum of squares, whatever the rounding
+  // A zero mean gives up = 0 (Vec3::normalized), as the window's statistic has it.
+  const real sum_a = spread + (mean_norm > 0 ? real(n) * off * off : real(0));
   const real sum_w = shoe_sum_ww_ > 0 ? shoe_sum_ww_ : real(0);
   return (sum_a * shoe_weight_a_ + sum_w * shoe_weight_w_) * inv_n;
 }

@@ -146,6 +146,7 @@ class ZeroVelocityDetector {
   /// sum |w_k|^2; shoe_n_ samples (0: none yet).
   Vec3 shoe_ref_, shoe_sum_d_;
   real shoe_sum_dd_ = 0, shoe_sum_ww_ = 0;
+  real shoe_inv_n_ = 0;  ///< 1 / shoe_n_
   int shoe_n_ = 0, shoe_since_resum_ = 0;
   real shoe_weight_a_ = 0, shoe_weight_w_ = 0;  ///< 1 / (6 sigma^2) of the settings, once
 };
