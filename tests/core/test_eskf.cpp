@@ -97,6 +97,51 @@ TEST(Eskf, ZeroVelocityUpdateOnAStationaryFootDrivesVelocityToZero) {
   EXPECT_TRUE(is_positive_definite(f.covariance()));
 }
 
+// A general row, then a direct observation of the height, with one injection for both: the
+// height's residual at z + held is the one it has after the first update's own injection, so P
+// is the same to the bit and the state differs only by how the two corrections are composed.
+TEST(Eskf, HeldUpdatesWithOneInjectionEqualTheUpdatesInTurn) {
+  Eskf f;
+  f.reset(Quat::from_euler({0.1, -0.05, 0.3}), Vec3{0.002, -0.001, 0.003});
+  for (int i = 0; i < 40; ++i) f.predict({0.8, -0.3, kStandardGravity_mps2 + real(0.2)}, {0.05, 0.1, -0.2}, real(0.01));
+  EskfVector h;  // a heading-rate-like row: two attitude terms and the gyro bias
+  h(kEskfTheta, 0) = real(0.02);
+  h(kEskfTheta + 1, 0) = real(-0.05);
+  for (int j = 0; j < 3; ++j) h(kEskfBg + j, 0) = real(-0.3 - 0.2 * j);
+  const real ref_z = real(0.01);
+  Eskf turn = f, held = f;
+  ASSERT_TRUE(turn.update_scalar(h, real(0.004), real(1e-4)));
+  ASSERT_TRUE(turn.update_state(kEskfP + 2, ref_z - turn.p_w().z, real(1e-6)));
+  EskfVector dx;
+  ASSERT_TRUE(held.update_scalar_held(h, real(0.004), real(1e-4), &dx));
+  EXPECT_EQ(held.p_w().z, f.p_w().z);  // nothing injected yet
+  const EskfVector dx1 = dx;
+  ASSERT_TRUE(held.update_state_held(kEskfP + 2, ref_z - (held.p_w().z + dx(kEskfP + 2, 0)), real(1e-6), &dx));
+  held.inject_held(dx);
+  for (int i = 0; i < kEskfStates; ++i)
+    for (int j = 0; j < kEskfStates; ++j) EXPECT_EQ(held.covariance()(i, j), turn.covariance()(i, j)) << i << "," << j;
+  const double tol = sizeof(real) == 4 ? 1e-6 : 1e-12;
+  EXPECT_NEAR(held.p_w().z, turn.p_w().z, tol);
+  EXPECT_NEAR((held.p_w() - turn.p_w()).norm(), 0, tol);
+  EXPECT_NEAR((held.v_w() - turn.v_w()).norm(), 0, tol);
+  EXPECT_NEAR((held.gyro_bias_b() - turn.gyro_bias_b()).norm(), 0, tol);
+  // Exp(a + b) q against Exp(b) Exp(a) q: they differ by less than |a| |b| (the commutator).
+  Vec3 a1, a2;
+  for (int k = 0; k < 3; ++k) {
+    a1[k] = dx1(kEskfTheta + k, 0);
+    a2[k] = dx(kEskfTheta + k, 0) - dx1(kEskfTheta + k, 0);
+  }
+  const double tol_q = a1.norm() * a2.norm() + tol;
+  ASSERT_GT(a1.norm() * a2.norm(), 0);
+  EXPECT_NEAR(held.q_b_to_w().w, turn.q_b_to_w().w, tol_q);
+  EXPECT_NEAR(held.q_b_to_w().x, turn.q_b_to_w().x, tol_q);
+  EXPECT_NEAR(held.q_b_to_w().y, turn.q_b_to_w().y, tol_q);
+  EXPECT_NEAR(held.q_b_to_w().z, turn.q_b_to_w().z, tol_q);
+  std::printf("attitude corrections %.3g and %.3g rad, the quaternions differ by %.3g\n", a1.norm(), a2.norm(),
+              std::fabs(held.q_b_to_w().z - turn.q_b_to_w().z));
+  EXPECT_GT(std::fabs(turn.p_w().z - f.p_w().z), 1e-4);  // the updates did move the state
+}
+
 TEST(Eskf, CovarianceStaysSymmetricAndPositiveDefiniteOverAnHourOfWalking) {
   EskfTracker tracker;
   const double dt = 0.01;  // 100 Hz: 360 000 samples

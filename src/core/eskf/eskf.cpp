@@ -258,31 +258,66 @@ bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
   return true;
 }
 
-bool Eskf::update_scalar(const EskfVector& h, real residual, real noise_var) {
-  // P h^T and h P h^T over the nonzero terms of h only (a heading-rate row has 5 of 15).
+real Eskf::project(const EskfVector& h, real noise_var, EskfVector* Ph) const {
+  // P h^T and h P h^T over the nonzero terms of h only (a heading-rate row has 5 of 15), each
+  // P_ij read where j >= i: the lower triangle may wait for its mirror (the held updates).
   int nz[kEskfStates];
   int n = 0;
   for (int j = 0; j < kEskfStates; ++j)
     if (h.a[j][0] != real(0)) nz[n++] = j;
-  EskfVector Ph;
   for (int i = 0; i < kEskfStates; ++i) {
     real s = 0;
-    for (int k = 0; k < n; ++k) s += P_.a[i][nz[k]] * h.a[nz[k]][0];
-    Ph.a[i][0] = s;
+    for (int k = 0; k < n; ++k) {
+      const int c = nz[k];
+      s += (i <= c ? P_.a[i][c] : P_.a[c][i]) * h.a[c][0];
+    }
+    Ph->a[i][0] = s;
   }
   real S = noise_var;
-  for (int k = 0; k < n; ++k) S += h.a[nz[k]][0] * Ph.a[nz[k]][0];
-  return update_scalar_with(Ph, S, residual);
+  for (int k = 0; k < n; ++k) S += h.a[nz[k]][0] * Ph->a[nz[k]][0];
+  return S;
+}
+
+void Eskf::column(int index, EskfVector* Ph) const {
+  for (int i = 0; i < index; ++i) Ph->a[i][0] = P_.a[i][index];
+  for (int i = index; i < kEskfStates; ++i) Ph->a[i][0] = P_.a[index][i];
+}
+
+bool Eskf::update_scalar(const EskfVector& h, real residual, real noise_var) {
+  EskfVector Ph;
+  const real S = project(h, noise_var, &Ph);
+  return update_scalar_with(Ph, S, residual, nullptr);
 }
 
 bool Eskf::update_state(int index, real residual, real noise_var) {
   EskfVector Ph;  // P h^T: the column at index
-  for (int i = 0; i < kEskfStates; ++i) Ph.a[i][0] = P_.a[i][index];
-  return update_scalar_with(Ph, Ph.a[index][0] + noise_var, residual);
+  column(index, &Ph);
+  return update_scalar_with(Ph, Ph.a[index][0] + noise_var, residual, nullptr);
 }
 
-bool Eskf::update_scalar_with(const EskfVector& Ph, real S, real residual) {
+bool Eskf::update_scalar_held(const EskfVector& h, real residual, real noise_var, EskfVector* held) {
+  EskfVector Ph;
+  const real S = project(h, noise_var, &Ph);
+  return update_scalar_with(Ph, S, residual, held);
+}
+
+bool Eskf::update_state_held(int index, real residual, real noise_var, EskfVector* held) {
+  EskfVector Ph;
+  column(index, &Ph);
+  return update_scalar_with(Ph, Ph.a[index][0] + noise_var, residual, held);
+}
+
+void Eskf::inject_held(const EskfVector& held) {
+  mirror_upper(&P_);
+  inject(held);
+}
+
+bool Eskf::update_scalar_with(const EskfVector& Ph, real S, real residual, EskfVector* held) {
   if (!(S > real(0)) || !std::isfinite(S)) return false;
+  if (held != nullptr) {
+    scalar_update_upper(&Ph.a[0][0], S, residual, &P_, held);
+    return true;
+  }
   EskfVector dx;
   scalar_update_upper(&Ph.a[0][0], S, residual, &P_, &dx);
   mirror_upper(&P_);

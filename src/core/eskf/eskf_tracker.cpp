@@ -125,6 +125,11 @@ void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real sampl
     const real vw = st.zaru_rate_std_rad_s * st.zaru_rate_std_rad_s * scale;
     if (!filter_.update_block(kEskfBg, rate_b, {vw, vw, vw})) ++faults_.rejected_updates;
   }
+  // The heading rate's and the level's corrections are injected together (one injection, one
+  // mirror of P): the level is linear in the height, so its residual at the height the
+  // injection gives is the one it would have after the heading rate's alone.
+  EskfVector held;
+  bool holding = false;
   if (st.use_yaw_rate_update && still && zd.statistic < st.yaw_rate_gate * zd.threshold) {
     // z = 0 = (R (gyro - bg))_z. With R_true = Exp(dtheta) R: d/d dtheta = [u_y, -u_x, 0]
     // (u = R w), d/d dbg = -(row z of R).
@@ -135,26 +140,30 @@ void EskfTracker::stance_updates(const ImuSample& s, const Vec3& w_w, real sampl
     h.a[kEskfTheta + 1][0] = -u.x;
     for (int j = 0; j < 3; ++j) h.a[kEskfBg + j][0] = -r.m[2][j];
     const real vy = st.yaw_rate_std_rad_s * st.yaw_rate_std_rad_s * scale;
-    if (filter_.update_scalar(h, -u.z, vy)) {
+    if (filter_.update_scalar_held(h, -u.z, vy, &held)) {
       ++diag_.yaw_rate_updates;
+      holding = true;
     } else {
       ++faults_.rejected_updates;
     }
   }
   if (st.use_level_aid) {
+    const real z_w = filter_.p_w().z + held.a[kEskfP + 2][0];  // as the injection will add it
     if (first_stance_sample) {
       // Paper Eq. (13) in spirit: a step that changed height less than a stair is level.
-      level_active_ = level_ref_valid_ && std::fabs(filter_.p_w().z - level_ref_z_m_) < st.level_step_max_m;
+      level_active_ = level_ref_valid_ && std::fabs(z_w - level_ref_z_m_) < st.level_step_max_m;
     }
     if (level_active_) {
       const real vz = st.level_height_std_m * st.level_height_std_m * scale;
-      if (filter_.update_state(kEskfP + 2, level_ref_z_m_ - filter_.p_w().z, vz)) {
+      if (filter_.update_state_held(kEskfP + 2, level_ref_z_m_ - z_w, vz, &held)) {
         if (first_stance_sample) ++diag_.level_aids;
+        holding = true;
       } else {
         ++faults_.rejected_updates;
       }
     }
   }
+  if (holding) filter_.inject_held(held);
 }
 
 void EskfTracker::mag_sample(const ImuSample& s, real dt_s, bool quiet_stance) {

@@ -109,6 +109,16 @@ class Eskf {
   /// height): update_scalar without the product P h^T.
   bool update_state(int index, real residual, real noise_var);
 
+  /// update_scalar and update_state with the correction added to *held instead of injected:
+  /// the nominal state stays as it is until inject_held(held), so that several updates take one
+  /// injection. A later update's residual is taken at the state the injection will give (for
+  /// position and velocity x + held, what the injection adds); its P is the updated one.
+  /// Returns false (nothing added) where update_scalar and update_state do.
+  bool update_scalar_held(const EskfVector& h, real residual, real noise_var, EskfVector* held);
+  bool update_state_held(int index, real residual, real noise_var, EskfVector* held);
+  /// Injects the corrections the held updates summed (and completes P after them).
+  void inject_held(const EskfVector& held);
+
   const EskfState& state() const { return x_; }
   const Vec3& p_w() const { return x_.p_w; }
   const Vec3& v_w() const { return x_.v_w; }
@@ -130,8 +140,13 @@ class Eskf {
   void inject(const EskfVector& dx);
   /// Propagates the covariance over the predictions since the last propagation.
   void propagate_pending();
-  /// The scalar update given P h^T and the innovation variance S = h P h^T + R.
-  bool update_scalar_with(const EskfVector& Ph, real S, real residual);
+  /// The scalar update given P h^T and the innovation variance S = h P h^T + R; with held the
+  /// correction is added there and P's lower triangle left for inject_held().
+  bool update_scalar_with(const EskfVector& Ph, real S, real residual, EskfVector* held);
+  /// P h^T and h P h^T + noise_var over the nonzero terms of h, from P's upper triangle.
+  real project(const EskfVector& h, real noise_var, EskfVector* Ph) const;
+  /// Column `index` of P, from its upper triangle.
+  void column(int index, EskfVector* Ph) const;
 
   EskfSettings settings_;
   EskfState x_;
