@@ -33,6 +33,19 @@ bool finite_bits(real x) {
   }
 }
 
+// x != 0 from the bits (+0 and -0 are zero, a NaN is not), without a soft-float comparison.
+bool nonzero_bits(real x) {
+  if constexpr (sizeof(real) == 4) {
+    uint32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7FFFFFFFu) != 0;
+  } else {
+    uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7FFFFFFFFFFFFFFFu) != 0;
+  }
+}
+
 // One scalar update on the upper triangle of P: with ph = P h^T and S = h P h^T + r,
 // P+ = P - ph ph^T / S (the optimal gain's update, symmetric by construction, so only j >= i
 // is computed; exactly the Joseph form's value for that gain at a third of its cost) and
@@ -264,7 +277,7 @@ real Eskf::project(const EskfVector& h, real noise_var, EskfVector* Ph) const {
   int nz[kEskfStates];
   int n = 0;
   for (int j = 0; j < kEskfStates; ++j)
-    if (h.a[j][0] != real(0)) nz[n++] = j;
+    if (nonzero_bits(h.a[j][0])) nz[n++] = j;
   for (int i = 0; i < kEskfStates; ++i) {
     real s = 0;
     for (int k = 0; k < n; ++k) {

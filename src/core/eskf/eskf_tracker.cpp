@@ -335,8 +335,10 @@ TrackerOutput EskfTracker::push_stance(const ImuSample& in, const bool* given_st
     Vec3 w_w;  // the world angular rate, for the rolling contact only
     if (settings_.use_rolling_contact) {
       w_w = filter_.q_b_to_w().rotate(s.gyro_b - filter_.gyro_bias_b());
-      const Vec3 accel_w = filter_.q_b_to_w().rotate(s.accel_b - filter_.accel_bias_b()) -
-                           Vec3{0, 0, kStandardGravity_mps2};
+      // Rotated only where the contact's sums read it (a rolling foot's samples).
+      Vec3 accel_w;
+      if (pivot_.takes_accel(w_w))
+        accel_w = filter_.q_b_to_w().rotate(s.accel_b - filter_.accel_bias_b()) - Vec3{0, 0, kStandardGravity_mps2};
       pivot_.add(w_w, accel_w, dt, in_swing_);
     }
     bool first_stance_sample = false;

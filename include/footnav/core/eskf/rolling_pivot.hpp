@@ -33,6 +33,11 @@ class RollingPivot {
   /// One stance sample: world angular rate and acceleration (gravity removed), its interval.
   /// The first of a stance only starts the rate difference.
   void add(const Vec3& w_w, const Vec3& accel_w, real dt_s, bool first_of_stance);
+  /// Whether add() reads the acceleration of a sample at this rate (a quieter one only starts
+  /// the next rate difference): the caller may leave it out otherwise.
+  bool takes_accel(const Vec3& w_w) const {
+    return !(w_w.squared_norm() < settings_.min_rate_rad_s * settings_.min_rate_rad_s);
+  }
   /// Solves the normal equations (once per stance: cheap enough, not per sample).
   void solve();
   /// m: the sensor's height over the rolling contact in use (0 until known).
