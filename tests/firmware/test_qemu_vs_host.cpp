@@ -332,7 +332,7 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
 // a cycle, the rest of the period for the sensors' reads and the radio) and 72 000 on average
 // (1 ms, so that a 400 Hz sensor fits too). The default ESKF (the rolling contact and the still
 // foot's heading rate), the one without them and the default with the covariance every third
-// sample (eskf-device). The mean is not met yet (measured 127 k for the default, 97 k for
+// sample (eskf-device). The mean is not met yet (measured 126 k for the default, 96 k for
 // eskf-device, docs/firmware.md): it is held as a regression guard at 135 k until it is.
 TEST(Firmware, EskfWithGaitKeepsTheDevicesTimeBudget) {
 #if !defined(FOOTNAV_FW_WALK_ELF) || !defined(FOOTNAV_FW_HAVE_ESKF)
