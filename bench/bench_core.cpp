@@ -47,7 +47,6 @@ void BM_EskfSmootherBackward(benchmark::State& state) {
   const auto& walk = bench::short_walk();
   core::EskfTracker tracker;
   pipeline::RtsSmoother recorded;
-  recorded.reserve(walk.size());
   for (const core::ImuSample& s : walk)
     if (tracker.push(s).advanced) recorded.push(tracker.filter());
   for (auto _ : state) benchmark::DoNotOptimize(recorded.smooth());  // reads its records only
