@@ -1,8 +1,6 @@
 #include "footnav/core/gait/gait_event_detector.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace footnav::core {
 
