@@ -24,6 +24,8 @@ real gyro_lsb_per_dps(GyroRange r) {
   return real(131);
 }
 
+real gyro_full_scale_rad_s(GyroRange r) { return real(INT16_MAX) * (kDegToRad / gyro_lsb_per_dps(r)); }
+
 AccelRange accel_range_from_config(uint8_t v) { return static_cast<AccelRange>((v >> 3) & 3u); }
 GyroRange gyro_range_from_config(uint8_t v) { return static_cast<GyroRange>((v >> 3) & 3u); }
 

@@ -27,6 +27,8 @@ enum class GyroRange : uint8_t { dps250 = 0, dps500 = 1, dps1000 = 2, dps2000 = 
 real accel_lsb_per_g(AccelRange r);
 /// LSB/(deg/s): 131, 65.5, 32.8, 16.4 [PS 6.1].
 real gyro_lsb_per_dps(GyroRange r);
+/// rad/s: the largest rate the counts can hold, 32767 / (LSB/(deg/s)) in rad/s (8.73 at +-500 deg/s).
+real gyro_full_scale_rad_s(GyroRange r);
 /// The range in the ACCEL_CONFIG / GYRO_CONFIG register value (other bits ignored).
 AccelRange accel_range_from_config(uint8_t accel_config);
 GyroRange gyro_range_from_config(uint8_t gyro_config);
