@@ -21,7 +21,7 @@ constexpr std::string_view kHeaderHint =
 
 Result<Recording> read_footnav_csv(const std::string& path) { return read_footnav_csv(path, nullptr); }
 
-Result<Recording> read_footnav_csv(const std::string& path, const SampleChunkFn* stream) {
+Result<Recording> read_footnav_csv(const std::string& path, const SampleStream* stream) {
   auto file = detail::read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();

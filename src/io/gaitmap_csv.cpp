@@ -15,7 +15,7 @@ namespace {
 constexpr double kGaitmapRate_hz = 204.8;
 }
 
-Result<Recording> read_gaitmap_csv(const std::string& path, const std::string& sensor_in, const SampleChunkFn* stream) {
+Result<Recording> read_gaitmap_csv(const std::string& path, const std::string& sensor_in, const SampleStream* stream) {
   const std::string sensor = sensor_in.empty() ? "left_sensor" : sensor_in;
   auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();

@@ -10,7 +10,7 @@
 
 namespace footnav::io::detail {
 
-Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o, const SampleChunkFn* stream) {
+Result<Recording> read_generic_csv(const std::string& path, const ReadOptions& o, const SampleStream* stream) {
   const std::string& where = path;  // option errors name the file they were given for
   if (o.columns.empty())
     return IoError{where, 0, 0, "generic-csv option columns is empty, expected e.g. 't=0,ax=1,ay=2,az=3,gx=4,gy=5,gz=6'"};

@@ -14,7 +14,7 @@
 
 namespace footnav::io::detail {
 
-Result<Recording> read_microstrain_csv(const std::string& path, const SampleChunkFn* stream) {
+Result<Recording> read_microstrain_csv(const std::string& path, const SampleStream* stream) {
   auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();

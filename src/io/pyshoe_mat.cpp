@@ -34,7 +34,7 @@ Result<std::unique_ptr<matvar_t, VarFree>> read_double_matrix(const std::string&
 
 }  // namespace
 
-Result<Recording> read_pyshoe_mat(const std::string& path, const SampleChunkFn* stream) {
+Result<Recording> read_pyshoe_mat(const std::string& path, const SampleStream* stream) {
   // libmatio gives no reason on failure: check the plain cases first for a useful message.
   auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();

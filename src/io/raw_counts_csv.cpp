@@ -280,7 +280,7 @@ Status write_raw_counts_csv(const std::string& path, const std::vector<core::Imu
 
 Result<Recording> read_raw_counts_csv(const std::string& path) { return read_raw_counts_csv(path, nullptr); }
 
-Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunkFn* stream) {
+Result<Recording> read_raw_counts_csv(const std::string& path, const SampleStream* stream) {
   auto file = detail::read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
@@ -292,6 +292,8 @@ Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunk
   detail::LineReader lines(data);
   detail::Line line;
   bool any_mag_column = false;
+  bool any_sample = false, range_change_told = false;
+  mpu::GyroRange first_range = mpu::GyroRange::dps2000;
   while (lines.next(line)) {
     core::ImuSample s;
     const char* reason = "";
@@ -302,6 +304,17 @@ Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunk
         if (!line.terminated) {
           builder.drop_cut_off_line(line.number);
           break;
+        }
+        if (!any_sample) {
+          // The range the file states ahead of its samples (the defaults are no statement).
+          any_sample = true;
+          first_range = parser.config().gyro;
+          if (parser.gyro_named())
+            builder.set_stated_gyro_range(double(mpu::gyro_full_scale_rad_s(first_range)));
+        } else if (parser.config().gyro != first_range && !range_change_told) {
+          range_change_told = true;
+          builder.warn(line.number, "the gyro's range changes after the first sample: clipped "
+                                    "readings are looked for at the range stated before it");
         }
         if (auto e = builder.add(s, line.number, 1)) return *e;
         builder.maybe_flush(line.text.data());

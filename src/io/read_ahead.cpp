@@ -58,6 +58,19 @@ class ChunkQueue {
     changed_.notify_all();
   }
 
+  /// Parser side, before its first put().
+  void start(const Recording& r) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    start_.emplace(r);
+  }
+  /// Caller side: the start, once (after the first take() it is there if the parser gave one).
+  std::optional<Recording> take_start() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::optional<Recording> r = std::move(start_);
+    start_.reset();
+    return r;
+  }
+
   Result<Recording> result() {
     std::lock_guard<std::mutex> lock(mutex_);
     return std::move(*result_);
@@ -69,20 +82,23 @@ class ChunkQueue {
   std::vector<std::vector<core::ImuSample>> free_;
   std::deque<std::vector<core::ImuSample>> full_;
   std::optional<Result<Recording>> result_;
+  std::optional<Recording> start_;
 };
 
 }  // namespace
 
 Result<Recording> stream_recording_read_ahead(const std::string& path, const ReadOptions& options,
-                                              const SampleChunkFn& on_samples) {
+                                              const SampleChunkFn& on_samples,
+                                              const RecordingStartFn& on_start) {
   ChunkQueue queue;
   std::thread parser([&] {
-    queue.close(stream_recording(path, options, [&queue](const core::ImuSample* s, size_t n) {
-      queue.put(s, n);
-    }));
+    queue.close(stream_recording(
+        path, options, [&queue](const core::ImuSample* s, size_t n) { queue.put(s, n); },
+        [&queue](const Recording& r) { queue.start(r); }));
   });
   std::vector<core::ImuSample> chunk;
   while (queue.take(&chunk)) {
+    if (std::optional<Recording> start = queue.take_start(); start && on_start) on_start(*start);
     on_samples(chunk.data(), chunk.size());
     queue.give_back(std::move(chunk));
   }

@@ -54,7 +54,7 @@ Result<std::string> detect_format(const std::string& path) {
 
 namespace {
 
-Result<Recording> dispatch(const std::string& path, const ReadOptions& options, const SampleChunkFn* stream) {
+Result<Recording> dispatch(const std::string& path, const ReadOptions& options, const SampleStream* stream) {
   std::string format = options.format.empty() ? "auto" : options.format;
   if (format == "auto") {
     if (!options.columns.empty()) {
@@ -87,8 +87,9 @@ Result<Recording> read_recording(const std::string& path, const ReadOptions& opt
 }
 
 Result<Recording> stream_recording(const std::string& path, const ReadOptions& options,
-                                   const SampleChunkFn& on_samples) {
-  return dispatch(path, options, &on_samples);
+                                   const SampleChunkFn& on_samples, const RecordingStartFn& on_start) {
+  const SampleStream stream{on_samples, on_start};
+  return dispatch(path, options, &stream);
 }
 
 }  // namespace footnav::io

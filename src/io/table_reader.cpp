@@ -8,7 +8,7 @@
 namespace footnav::io::detail {
 
 RecordingBuilder::RecordingBuilder(std::string path, std::string format,
-                                   const SampleChunkFn* stream, const FileData* source)
+                                   const SampleStream* stream, const FileData* source)
     : path_(std::move(path)), stream_(stream), source_(source) {
   rec_.format = std::move(format);
 }
@@ -65,7 +65,18 @@ void RecordingBuilder::decide_rate() {
 }
 
 void RecordingBuilder::flush(const char* scan_pos) {
-  if (!rec_.samples.empty()) (*stream_)(rec_.samples.data(), rec_.samples.size());
+  if (!rec_.samples.empty()) {
+    if (!started_ && stream_->on_start) {
+      Recording start;
+      start.format = rec_.format;
+      start.nominal_rate_hz = rec_.nominal_rate_hz;
+      start.has_mag = rec_.has_mag;
+      start.gyro_range_rad_s = rec_.gyro_range_rad_s;
+      stream_->on_start(start);
+    }
+    started_ = true;
+    stream_->on_samples(rec_.samples.data(), rec_.samples.size());
+  }
   rec_.samples.clear();
   if (source_ != nullptr && scan_pos != nullptr) source_->release_before(scan_pos);
 }

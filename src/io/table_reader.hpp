@@ -21,7 +21,7 @@ namespace footnav::io::detail {
 /// behind the scan.
 class RecordingBuilder {
  public:
-  RecordingBuilder(std::string path, std::string format, const SampleChunkFn* stream = nullptr,
+  RecordingBuilder(std::string path, std::string format, const SampleStream* stream = nullptr,
                    const FileData* source = nullptr);
 
   /// Appends a sample; an error when its time is before the previous one.
@@ -45,6 +45,9 @@ class RecordingBuilder {
     accel_range_ = accel_mps2;
     gyro_range_ = gyro_radps;
   }
+  /// rad/s: the gyro's full scale as the file states it (Recording::gyro_range_rad_s), before
+  /// the first sample so that a stream's start carries it.
+  void set_stated_gyro_range(double radps) { rec_.gyro_range_rad_s = radps; }
   void reserve(size_t n) {
     if (stream_ == nullptr) rec_.samples.reserve(n);
   }
@@ -66,9 +69,10 @@ class RecordingBuilder {
 
   std::string path_;
   Recording rec_;
-  const SampleChunkFn* stream_ = nullptr;
+  const SampleStream* stream_ = nullptr;
   const FileData* source_ = nullptr;
   double accel_range_ = 0, gyro_range_ = 0;
+  bool started_ = false;  ///< the stream's start was given
   size_t last_line_ = 0;
   size_t count_ = 0;
   double last_t_s_ = 0;

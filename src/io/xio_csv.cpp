@@ -26,7 +26,7 @@ double unit_scale(std::string_view unit) {
   return 0;
 }
 
-Result<Recording> read_xio(const std::string& path, bool ximu, const SampleChunkFn* stream) {
+Result<Recording> read_xio(const std::string& path, bool ximu, const SampleStream* stream) {
   auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();
@@ -95,10 +95,10 @@ Result<Recording> read_xio(const std::string& path, bool ximu, const SampleChunk
 
 }  // namespace
 
-Result<Recording> read_xio_ngimu_csv(const std::string& path, const SampleChunkFn* stream) {
+Result<Recording> read_xio_ngimu_csv(const std::string& path, const SampleStream* stream) {
   return read_xio(path, false, stream);
 }
-Result<Recording> read_ximu_csv(const std::string& path, const SampleChunkFn* stream) {
+Result<Recording> read_ximu_csv(const std::string& path, const SampleStream* stream) {
   return read_xio(path, true, stream);
 }
 

@@ -16,7 +16,7 @@ namespace {
 constexpr double kXsensMagUnit_uT = 50;
 }
 
-Result<Recording> read_xsens_txt(const std::string& path, const SampleChunkFn* stream) {
+Result<Recording> read_xsens_txt(const std::string& path, const SampleStream* stream) {
   auto file = read_whole_file(path, detail::access_for(stream));
   if (!file) return file.error();
   const std::string_view data = file.value().view();

@@ -147,4 +147,51 @@ TEST(RawCounts, FileErrorsNameLineAndColumn) {
   EXPECT_TRUE(said_defaults);
 }
 
+// The gyro's full scale is what its int16 counts hold: 32767 / (LSB per rad/s), from the
+// metadata ahead of the first sample; without it the file states none (the decoding default
+// is not a statement). A stream hands it over before its first chunk.
+TEST(RawCounts, TheGyroRangeComesFromTheMetadataAheadOfTheSamples) {
+  const std::string rows = "t_us,accel_x,accel_y,accel_z,temp,gyro_x,gyro_y,gyro_z\n"
+                           "0,0,0,4096,0,0,0,0\n5000,0,0,4096,0,32767,0,0\n";
+  const double fs250 = 32767.0 / 131.0 * double(core::kDegToRad);  // 4.3656 rad/s
+  const double fs500 = 32767.0 / 65.5 * double(core::kDegToRad);   // 8.7312 rad/s
+  TempFile named("# accel_fs_g=8 gyro_fs_dps=250\n" + rows);
+  TempFile reg("# gyro_config=0x08\n" + rows);
+  TempFile none(rows);
+  auto a = footnav::io::read_recording(named.path());
+  auto b = footnav::io::read_recording(reg.path());
+  auto c = footnav::io::read_recording(none.path());
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  EXPECT_NEAR(a.value().gyro_range_rad_s, fs250, 1e-5);
+  EXPECT_NEAR(b.value().gyro_range_rad_s, fs500, 1e-5);
+  EXPECT_EQ(c.value().gyro_range_rad_s, 0.0);
+  // The reading at +32767 counts is the range itself.
+  EXPECT_NEAR(a.value().samples[1].gyro_b.x, fs250, 1e-5);
+
+  double started = -1;
+  size_t delivered_before_start = 0, delivered = 0;
+  auto streamed = footnav::io::stream_recording(
+      named.path(), {}, [&](const core::ImuSample*, size_t n) { delivered += n; },
+      [&](const footnav::io::Recording& start) {
+        started = start.gyro_range_rad_s;
+        delivered_before_start = delivered;
+        EXPECT_TRUE(start.samples.empty());
+        EXPECT_EQ(start.format, "raw-counts-csv");
+      });
+  ASSERT_TRUE(streamed.ok()) << streamed.error().to_string();
+  EXPECT_NEAR(started, fs250, 1e-5);
+  EXPECT_EQ(delivered_before_start, 0u);
+  EXPECT_EQ(delivered, 2u);
+  EXPECT_NEAR(streamed.value().gyro_range_rad_s, fs250, 1e-5);
+
+  // A range changed after the first sample: the first one stays, with a warning.
+  TempFile changed("# gyro_fs_dps=250\n" + rows + "# gyro_fs_dps=2000\n10000,0,0,4096,0,0,0,0\n");
+  auto d = footnav::io::read_recording(changed.path());
+  ASSERT_TRUE(d.ok()) << d.error().to_string();
+  EXPECT_NEAR(d.value().gyro_range_rad_s, fs250, 1e-5);
+  bool told = false;
+  for (const auto& w : d.value().stats.warnings) told |= w.find("range changes") != std::string::npos;
+  EXPECT_TRUE(told);
+}
+
 }  // namespace

@@ -17,7 +17,7 @@ namespace footnav::io {
 /// magnetometer columns are optional (all three or none). CRLF line ends are accepted.
 Result<Recording> read_footnav_csv(const std::string& path);
 /// Streamed (see stream_recording): the samples go to `stream` in chunks, none are kept.
-Result<Recording> read_footnav_csv(const std::string& path, const SampleChunkFn* stream);
+Result<Recording> read_footnav_csv(const std::string& path, const SampleStream* stream);
 
 /// Writes samples as a footnav CSV through a temporary file (all or nothing). The
 /// magnetometer columns are written when any sample has_mag; others get "nan" there.

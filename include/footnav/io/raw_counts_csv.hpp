@@ -108,6 +108,6 @@ Status write_raw_counts_csv(const std::string& path, const std::vector<core::Imu
 /// Reads a whole raw counts recording ("raw-counts-csv").
 Result<Recording> read_raw_counts_csv(const std::string& path);
 /// Streamed (see stream_recording): the samples go to `stream` in chunks, none are kept.
-Result<Recording> read_raw_counts_csv(const std::string& path, const SampleChunkFn* stream);
+Result<Recording> read_raw_counts_csv(const std::string& path, const SampleStream* stream);
 
 }  // namespace footnav::io

@@ -9,9 +9,10 @@
 
 namespace footnav::io {
 
-/// As stream_recording(); `on_samples` is called on the calling thread, in order. At most a
-/// few chunks wait between the two threads (bounded memory).
+/// As stream_recording(); `on_start` and `on_samples` are called on the calling thread, in
+/// order. At most a few chunks wait between the two threads (bounded memory).
 Result<Recording> stream_recording_read_ahead(const std::string& path, const ReadOptions& options,
-                                              const SampleChunkFn& on_samples);
+                                              const SampleChunkFn& on_samples,
+                                              const RecordingStartFn& on_start = {});
 
 }  // namespace footnav::io

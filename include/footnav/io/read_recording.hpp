@@ -37,13 +37,26 @@ Result<Recording> read_recording(const std::string& path, const ReadOptions& opt
 /// Receives samples in time order, in chunks of up to 4096 (stream_recording).
 using SampleChunkFn = std::function<void(const core::ImuSample* samples, size_t count)>;
 
+/// Receives, once and before the first chunk, what the reader knows ahead of the samples: the
+/// format and gyro_range_rad_s (stated before the first sample); nominal_rate_hz and has_mag
+/// where already known (else 0, false); no samples or stats.
+using RecordingStartFn = std::function<void(const Recording& start)>;
+
+/// The receivers of a streamed read.
+struct SampleStream {
+  SampleChunkFn on_samples;
+  RecordingStartFn on_start;  ///< may be empty
+};
+
 /// read_recording() that hands the samples over in chunks as they are parsed instead of
 /// keeping them, so that a text recording of any length is read in bounded memory (a .mat
 /// file is read whole, then handed over). The Recording returned has no samples; its format,
 /// rate and stats are those read_recording() gives. On an error, chunks already delivered are
-/// void: the caller must drop what it made of them.
+/// void: the caller must drop what it made of them. `on_start` (if given) comes before the
+/// first chunk, e.g. to set a tracker up with the gyro's range the file states.
 Result<Recording> stream_recording(const std::string& path, const ReadOptions& options,
-                                   const SampleChunkFn& on_samples);
+                                   const SampleChunkFn& on_samples,
+                                   const RecordingStartFn& on_start = {});
 
 /// The format "auto" would choose for this file, or an error saying why none fits.
 Result<std::string> detect_format(const std::string& path);

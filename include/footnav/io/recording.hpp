@@ -26,6 +26,9 @@ struct Recording {
   std::string format;                    ///< the format name, see format_names()
   double nominal_rate_hz = 0;  ///< Hz, from the file's metadata or else the median dt
   bool has_mag = false;        ///< the file has magnetometer columns
+  /// rad/s: the gyro's full scale where the file states its configuration before the first
+  /// sample (raw-counts-csv: gyro_fs_dps or gyro_config); 0 where it does not.
+  double gyro_range_rad_s = 0;
   ReadStats stats;
 };
 
