@@ -28,6 +28,7 @@ struct SimulateArgs {
   uint64_t seed = 1;
   double rate_hz = sim::kPaperRate_hz;
   bool ideal = false;
+  int gyro_fs_dps = 0;  ///< deg/s, the gyro's full scale (0: the sensor model's, 2000)
   double duration_s = 60;
   double heading_deg = 0;
   std::string recording_path;
@@ -154,8 +155,15 @@ int run_simulate(const SimulateArgs& a) {
   sim::ScenarioOptions options;
   options.stand_still_duration_s = a.duration_s;
   options.initial_heading_rad = a.heading_deg * core::kDegToRad;
-  const sim::SensorModelSettings sensor =
-      a.ideal ? sim::SensorModelSettings::ideal() : sim::SensorModelSettings{};
+  sim::SensorModelSettings sensor = a.ideal ? sim::SensorModelSettings::ideal() : sim::SensorModelSettings{};
+  if (a.gyro_fs_dps != 0) {
+    core::mpu6050::GyroRange unused;
+    if (!core::mpu6050::gyro_range_from_dps(a.gyro_fs_dps, &unused)) {
+      print_error("--gyro-fs-dps must be 250, 500, 1000 or 2000 (deg/s)");
+      return 2;
+    }
+    sensor.gyro.full_scale_dps = a.gyro_fs_dps;  // readings beyond it clip
+  }
   if (a.pair) return run_pair(a, options, sensor);
   if (a.recording_path.empty()) {
     print_error("expected -o/--output (or --pair with --out-left and --out-right)");
@@ -199,6 +207,8 @@ void add_simulate(CLI::App& app, int* status) {
   cmd->add_option("--rate", args->rate_hz, "Sample rate, Hz (100 to 1000; 166.67 = 6 ms)")
       ->capture_default_str();
   cmd->add_flag("--ideal", args->ideal, "Error-free sensors: the true specific force, rate, field");
+  cmd->add_option("--gyro-fs-dps", args->gyro_fs_dps,
+                  "The gyro's full scale, deg/s (250, 500, 1000, 2000; default 2000): faster rates clip");
   cmd->add_option("--duration", args->duration_s, "Length of stand-still, s")
       ->capture_default_str();
   cmd->add_option("--heading", args->heading_deg,
