@@ -173,7 +173,10 @@ PairResult track_pair(const std::vector<core::ImuSample>& left, const std::vecto
   core::SeparationConstraint constraint(options.separation);
   FootSink left_sink(&result.left, core::Foot::kLeft, &frame, &constraint);
   FootSink right_sink(&result.right, core::Foot::kRight, &frame, &constraint);
-  StreamTracker left_tracker(foot, &left_sink), right_tracker(foot, &right_sink);
+  TrackOptions left_foot = foot, right_foot = foot;
+  take_stated_gyro_range(options.left_gyro_range_rad_s, &left_foot);
+  take_stated_gyro_range(options.right_gyro_range_rad_s, &right_foot);
+  StreamTracker left_tracker(left_foot, &left_sink), right_tracker(right_foot, &right_sink);
   if (!left_tracker.error().empty()) {
     result.error = left_tracker.error();
     return result;

@@ -19,6 +19,8 @@ namespace footnav::pipeline {
 
 struct PairOptions {
   TrackOptions track;                  ///< each foot's method and settings (gait is always analysed)
+  double left_gyro_range_rad_s = 0;    ///< rad/s, the range each foot's input states (take_stated_gyro_range)
+  double right_gyro_range_rad_s = 0;
   bool fuse = true;                    ///< false: each foot alone, only put in the pair's world
   core::PairFrameSettings frame;
   core::SeparationSettings separation;

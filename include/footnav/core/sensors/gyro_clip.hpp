@@ -14,7 +14,9 @@
 namespace footnav::core {
 
 struct GyroClipSettings {
-  real range_rad_s = 0;       ///< rad/s: the sensor's full scale, from its configuration (0: unknown, none clipped)
+  /// rad/s: the sensor's full scale, from its configuration. 0: unknown, none clipped;
+  /// negative: the host takes the range the input states, if any (pipeline::take_stated_gyro_range).
+  real range_rad_s = -1;
   real margin = real(0.985);  ///< a reading within this fraction of the range is clipped (the maker's calibration moves it)
 };
 
