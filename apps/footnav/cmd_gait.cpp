@@ -69,6 +69,7 @@ int run_gait(const GaitArgs& a) {
     print_error(rec.error().to_string());
     return 1;
   }
+  pipeline::take_stated_gyro_range(rec.value().gyro_range_rad_s, &options);
   const pipeline::TrackResult tracked = pipeline::track(rec.value().samples, options);
   if (!tracked.error.empty()) {
     print_error(tracked.error);

@@ -136,6 +136,7 @@ int run_report(ReportArgs a) {
   if (!tracking_options(a.method, a.no_mag, a.mag_cal_path, &options)) return 1;
   options.record_diagnostics = true;
   options.gait = true;  // the gait section's strides
+  pipeline::take_stated_gyro_range(rec.value().gyro_range_rad_s, &options);
   std::optional<report::Truth> truth;
   if (!a.truth.empty()) {
     auto t = report::read_truth(a.truth);

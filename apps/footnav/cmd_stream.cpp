@@ -192,8 +192,17 @@ int run_stream(const StreamArgs& a) {
   ::sigaction(SIGINT, &sa, &old_int);
   ::sigaction(SIGTERM, &sa, &old_term);
 
-  const std::unique_ptr<pipeline::MethodTracker> tracker = method->make(options);
   StreamDecoder decoder(format, config);
+  // Made at the first sample: by then the format is known, and with raw counts the gyro's
+  // range (--gyro-fs-dps or the board's metadata) that its clipped readings are found at.
+  std::unique_ptr<pipeline::MethodTracker> tracker;
+  auto make_tracker = [&] {
+    pipeline::TrackOptions stated = options;
+    if (decoder.format() == StreamFormat::raw_counts && (a.gyro_fs_dps != 0 || decoder.raw().gyro_named()))
+      pipeline::take_stated_gyro_range(double(core::mpu6050::gyro_full_scale_rad_s(decoder.raw().config().gyro)),
+                                       &stated);
+    tracker = method->make(stated);
+  };
   const std::string source = a.device.empty() ? std::string("standard input") : a.device;
   LineAssembler lines;
   ClockGate gate(a.max_jump_s);
@@ -225,6 +234,7 @@ int run_stream(const StreamArgs& a) {
     }
   };
   auto on_sample = [&](const core::ImuSample& s) {
+    if (!tracker) make_tracker();
     const core::TrackerOutput o = tracker->push(s);
     if (samples == 0) {
       first_t_s = s.t_s;
@@ -335,6 +345,7 @@ int run_stream(const StreamArgs& a) {
   } else {
     lines.finish(on_line, on_unparsed);
   }
+  if (!tracker) make_tracker();
   on_step(tracker->finish());  // the last step, if it waited for its stance to end
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);

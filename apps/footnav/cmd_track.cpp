@@ -127,23 +127,34 @@ int run_track(const TrackArgs& a) {
     options.gait = true;
   }
   if (maps) sink.map.emplace();
-  pipeline::StreamTracker tracker(options, &sink);
-  if (!tracker.error().empty()) {
-    print_error(tracker.error());
+  if (const pipeline::StreamTracker check(options, &sink); !check.error().empty()) {
+    print_error(check.error());
     return 1;
   }
-  // Parsed on a second thread while this one tracks and writes.
-  auto rec = io::stream_recording_read_ahead(a.input, a.read, [&tracker](const core::ImuSample* s, size_t n) {
-    for (size_t i = 0; i < n; ++i) tracker.push(s[i]);
-  });
+  // Parsed on a second thread while this one tracks and writes. The tracker is made when the
+  // reader has read what the file states ahead of its samples (the gyro's range).
+  std::optional<pipeline::StreamTracker> tracker;
+  auto start = [&](const io::Recording& header) {
+    pipeline::TrackOptions stated = options;
+    pipeline::take_stated_gyro_range(header.gyro_range_rad_s, &stated);
+    tracker.emplace(stated, &sink);
+  };
+  auto rec = io::stream_recording_read_ahead(
+      a.input, a.read,
+      [&](const core::ImuSample* s, size_t n) {
+        if (!tracker) start(io::Recording{});  // a reader that gave no start
+        for (size_t i = 0; i < n; ++i) tracker->push(s[i]);
+      },
+      start);
   if (!rec.ok()) {
     print_error(rec.error().to_string());
     return 1;
   }
-  tracker.finish();
+  if (!tracker) start(rec.value());
+  tracker->finish();
   sink.join.finish();
-  const pipeline::Summary& summary_figures = tracker.summary();
-  const uint64_t smoother_bytes = tracker.smoother_bytes();
+  const pipeline::Summary& summary_figures = tracker->summary();
+  const uint64_t smoother_bytes = tracker->smoother_bytes();
   nlohmann::json summary = summary_json(summary_figures, &rec.value().stats);
   if (smoother_bytes > 0) summary["smoother_bytes"] = smoother_bytes;
 

@@ -72,6 +72,8 @@ int track_pair_files(const PairArgs& a, const io::ReadOptions& read, pipeline::P
     print_error(right.error().to_string());
     return 1;
   }
+  options.left_gyro_range_rad_s = left.value().gyro_range_rad_s;
+  options.right_gyro_range_rad_s = right.value().gyro_range_rad_s;
   out->result = pipeline::track_pair(left.value().samples, right.value().samples, options);
   if (!out->result.error.empty()) {
     print_error(out->result.error);

@@ -39,8 +39,10 @@ RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeli
     out.error = recording.path.string() + ": no samples";
     return out;
   }
+  pipeline::TrackOptions stated = options;
+  pipeline::take_stated_gyro_range(rec.value().gyro_range_rad_s, &stated);
   if (options.stance != pipeline::StanceSource::kLabels) {
-    return result_of_tracked(recording, samples, pipeline::track(samples, options));
+    return result_of_tracked(recording, samples, pipeline::track(samples, stated));
   }
   // The ceiling of any detector: the trial's stored stance through the same filter.
   if (recording.format != "pyshoe-mat") {
@@ -58,7 +60,7 @@ RecordingResult evaluate_recording(const RecordingEntry& recording, const pipeli
                 " labels for " + std::to_string(samples.size()) + " samples, expected one per sample";
     return out;
   }
-  pipeline::TrackOptions with_labels = options;
+  pipeline::TrackOptions with_labels = stated;
   with_labels.stance_labels = std::make_shared<const std::vector<uint8_t>>(std::move(labels.value));
   return result_of_tracked(recording, samples, pipeline::track(samples, with_labels));
 }
@@ -97,6 +99,8 @@ RecordingResult evaluate_recording_paired(const Manifest& manifest, const Record
   const std::vector<core::ImuSample>& r = left ? other.value().samples : self.value().samples;
   pipeline::PairOptions paired = options;
   paired.estimate_clock = !pipeline::same_recording(recording.path.string(), partner->path.string());
+  paired.left_gyro_range_rad_s = (left ? self : other).value().gyro_range_rad_s;
+  paired.right_gyro_range_rad_s = (left ? other : self).value().gyro_range_rad_s;
   pipeline::PairResult pair = pipeline::track_pair(l, r, paired);
   if (!pair.error.empty()) {
     out.error = pair.error;

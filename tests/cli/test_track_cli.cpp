@@ -168,6 +168,57 @@ TEST(TrackCli, EverySummaryCarriesEveryFaultCounterForEveryMethod) {
 
 namespace {
 
+// A gyro set to +-250 deg/s clips the rectangle's swings. The raw counts file says so in its
+// metadata; track takes the range from there and ends nearer its start (where the rectangle
+// ends) than with the range turned off; the same range given by hand gives the same walk, and
+// stream (the counts on a pipe) takes it from the metadata too.
+TEST(TrackCli, TheGyroRangeARawCountsFileStatesReachesTheTracker) {
+  const fs::path d = scratch_dir("gyro_range");
+  const std::string rec = (d / "rec.csv").string();
+  const auto sim = run_footnav("simulate --scenario rectangle --seed 3 --rate 200 --gyro-fs-dps 250 "
+                               "--format raw-counts-csv -o " + rec, d);
+  ASSERT_EQ(sim.status, 0) << sim.output;
+  ASSERT_EQ(sim.output.find(" 0 gyroscope samples"), std::string::npos) << sim.output;  // it clips
+  EXPECT_NE(run_footnav("simulate --scenario rectangle --gyro-fs-dps 300 -o " + rec + "x", d).status, 0);
+  const auto summary = [&](const std::string& extra) {
+    const fs::path out = d / "s.json";
+    const auto r = run_footnav("track " + rec + " --method eskf -q --summary " + out.string() + " " + extra, d);
+    EXPECT_EQ(r.status, 0) << extra << ": " << r.output;
+    std::ifstream in(out);
+    return nlohmann::json::parse(in);
+  };
+  const auto stated = summary(""), off = summary("--set gyro_range_rad_s=0");
+  const auto by_hand = summary("--set gyro_range_rad_s=4.365588");  // 32767 / 131 deg/s
+  const double stated_m = stated["return_error_2d_m"].get<double>(), off_m = off["return_error_2d_m"].get<double>();
+  EXPECT_LT(stated_m, 0.5 * off_m) << stated_m << " m with the file's range, " << off_m << " m without";
+  EXPECT_NEAR(by_hand["return_error_2d_m"].get<double>(), stated_m, 1e-3);
+
+  const auto streamed = run_footnav("stream --method eskf - < " + rec, d);
+  ASSERT_EQ(streamed.status, 0) << streamed.output;
+  const std::string last = streamed.output.substr(streamed.output.rfind("{\"clock_restarts\""));
+  const auto end = nlohmann::json::parse(last.substr(0, last.find('\n')));
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(end["p_w"][k].get<double>(), stated["final_position_m"][k].get<double>(), 1e-6) << k;
+
+  // Two feet: each foot's file states its range.
+  const std::string left = (d / "l.csv").string(), right = (d / "r.csv").string();
+  ASSERT_EQ(run_footnav("simulate --scenario rectangle --seed 3 --rate 200 --gyro-fs-dps 250 --format raw-counts-csv "
+                        "--pair --out-left " + left + " --out-right " + right + " -q", d).status, 0);
+  const auto pair_end_m = [&](const std::string& extra) {
+    const fs::path out = d / "p.json";
+    const auto r = run_footnav("track --left " + left + " --right " + right + " --method eskf -q --summary " +
+                                   out.string() + " " + extra, d);
+    EXPECT_EQ(r.status, 0) << extra << ": " << r.output;
+    std::ifstream in(out);
+    const auto j = nlohmann::json::parse(in);
+    double sum = 0;  // the two feet's distances from where they started (a rectangle returns)
+    for (const char* foot : {"left", "right"}) sum += j[foot]["return_error_2d_m"].get<double>();
+    return sum;
+  };
+  const double pair_stated = pair_end_m(""), pair_off = pair_end_m("--set gyro_range_rad_s=0");
+  EXPECT_LT(pair_stated, 0.5 * pair_off) << pair_stated << " m with the files' range, " << pair_off << " without";
+}
+
 TEST(TrackCli, SetChangesASettingAndRejectsWhatIsNotOne) {
   const fs::path d = scratch_dir("set");
   const std::string rec = (d / "rec.csv").string();
