@@ -63,6 +63,8 @@ class Recording:
     format: str
     nominal_rate_hz: float
     """Hz."""
+    gyro_range_rad_s: float
+    """rad/s, the gyro's full scale where the file states it (raw-counts-csv), else 0."""
     t: FloatArray
     """(N,) s, the file's own clock."""
     accel: FloatArray

@@ -4,6 +4,7 @@ computes them."""
 import os
 
 from . import _core
+from ._track_one import _with_stated_range
 
 try:
     import pandas as pd
@@ -45,12 +46,14 @@ def gait(recording, accel=None, gyro=None, mag=None, method=_core.DEFAULT_METHOD
         opts = dict(given)
         rec = _core.read(os.fspath(recording), opts.pop("format", "auto"), opts.pop("sensor", None), **opts)
         t, accel, gyro, mag = rec.t, rec.accel, rec.gyro, rec.mag
+        settings = _with_stated_range(settings, rec)
     elif given:
         raise ValueError(f"gait: {', '.join(given)} apply to a recording path, not to arrays")
     elif isinstance(recording, _core.Recording):
         if accel is not None or gyro is not None or mag is not None:
             raise ValueError("gait: a footnav.Recording comes without accel, gyro and mag arrays")
         t, accel, gyro, mag = recording.t, recording.accel, recording.gyro, recording.mag
+        settings = _with_stated_range(settings, recording)
     else:
         if accel is None or gyro is None:
             raise ValueError("gait: expected a recording path, a footnav.Recording, or the arrays t, accel, "

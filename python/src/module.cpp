@@ -223,9 +223,12 @@ A tracked recording, one row per input sample:
 A recording as footnav reads it, in SI units and the sensor's body frame:
   t (N,) s, the file's own clock; accel (N, 3) m/s^2, specific force (+g up at rest);
   gyro (N, 3) rad/s; mag (N, 3) uT, or None without a magnetometer (NaN where a reading is
-  missing); format; nominal_rate_hz; stats (what the reader counted, with its warnings); path.
+  missing); format; nominal_rate_hz; gyro_range_rad_s, the gyro's full scale where the file
+  states it (0 where not: footnav.gait and the cohort pass it to the tracker unless the
+  setting gyro_range_rad_s is given); stats (what the reader counted, with its warnings); path.
 )doc")
       .def_readonly("path", &PyRecording::path)
+      .def_readonly("gyro_range_rad_s", &PyRecording::gyro_range_rad_s)
       .def_readonly("format", &PyRecording::format)
       .def_readonly("nominal_rate_hz", &PyRecording::nominal_rate_hz)
       .def_readonly("t", &PyRecording::t)

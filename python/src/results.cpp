@@ -131,6 +131,7 @@ PyRecording make_recording(const std::string& path, const io::Recording& rec) {
   r.path = path;
   r.format = rec.format;
   r.nominal_rate_hz = rec.nominal_rate_hz;
+  r.gyro_range_rad_s = rec.gyro_range_rad_s;
   r.t = std::move(t);
   r.accel = std::move(a);
   r.gyro = std::move(g);

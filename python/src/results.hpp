@@ -64,6 +64,7 @@ struct PyRecording {
   std::string path;
   std::string format;
   double nominal_rate_hz = 0;
+  double gyro_range_rad_s = 0;  ///< rad/s, the gyro's full scale the file states (0: none)
   py::array t;      ///< (N,) s
   py::array accel;  ///< (N, 3) m/s^2, body frame, specific force
   py::array gyro;   ///< (N, 3) rad/s, body frame
