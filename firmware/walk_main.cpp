@@ -24,20 +24,26 @@ footnav::core::PaperTrackerSettings adaptive_settings() {
 footnav::core::PaperTracker paper;
 footnav::core::PaperTracker paper_adaptive(adaptive_settings());
 #if defined(FOOTNAV_FW_HAVE_ESKF)
-footnav::core::EskfTrackerSettings without_contact_settings() {
+// Each ESKF with the gyro's range of the configuration the walk is decoded with.
+footnav::core::EskfTrackerSettings walk_settings() {
   footnav::core::EskfTrackerSettings s;
+  s.gyro_clip.range_rad_s = footnav::fw::gyro_range_rad_s(kWalkConfig);
+  return s;
+}
+footnav::core::EskfTrackerSettings without_contact_settings() {
+  footnav::core::EskfTrackerSettings s = walk_settings();
   s.use_rolling_contact = false;  // the ESKF before the contact updates became its default
   s.use_yaw_rate_update = false;
   return s;
 }
 footnav::core::EskfTrackerSettings device_settings() {
-  footnav::core::EskfTrackerSettings s;
+  footnav::core::EskfTrackerSettings s = walk_settings();
   // The default with the covariance propagated every third sample at 166.7 Hz (docs/eskf.md,
   // "Cost on the device": on the host no group of the manifest loses more than 3.5 %).
   s.filter.covariance_interval_s = footnav::core::real(0.018);
   return s;
 }
-footnav::core::EskfTracker eskf;
+footnav::core::EskfTracker eskf(walk_settings());
 footnav::fw::WalkGait gait;
 footnav::core::EskfTracker eskf_without_contact(without_contact_settings());
 footnav::fw::WalkGait gait_without_contact;

@@ -24,6 +24,12 @@ struct SensorConfig {
   uint8_t hmc_config_b;      ///< configuration register B (0x01)
 };
 
+/// rad/s: the gyro's full scale in the configuration the walk is decoded with, for the ESKF's
+/// clipped readings (gyro_clip.hpp): the image knows its sensor's configuration.
+inline core::real gyro_range_rad_s(const SensorConfig& c) {
+  return core::mpu6050::gyro_full_scale_rad_s(core::mpu6050::gyro_range_from_config(c.mpu_gyro_config));
+}
+
 /// Decodes one record into the core's sample (SI units, chip axes; the walk's chips are
 /// taken as aligned, as on the paper's board).
 inline core::ImuSample decode_record(const RawRecord& r, const SensorConfig& c) {

@@ -307,7 +307,8 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
   compare(run_host(paper_adaptive), parse(text, "paper-adaptive"), "paper-adaptive");
 #if defined(FOOTNAV_FW_HAVE_ESKF)
   // Each ESKF run of the image with the gait analysis beside it, as walk_main.cpp runs them.
-  auto compare_eskf = [&](const footnav::core::EskfTrackerSettings& settings, const char* name) {
+  auto compare_eskf = [&](footnav::core::EskfTrackerSettings settings, const char* name) {
+    settings.gyro_clip.range_rad_s = footnav::fw::gyro_range_rad_s(kWalkConfig);  // as the image sets it
     footnav::core::EskfTracker eskf(settings);
     footnav::fw::WalkGait gait;
     const WalkRun host = run_host(eskf, &gait);
