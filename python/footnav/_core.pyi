@@ -168,9 +168,12 @@ def _track_pair(
     reach_m: Optional[float] = None,
     initial_separation_m: float = 0.2,
     estimate_clock: bool = False,
+    left_gyro_range_rad_s: float = 0.0,
+    right_gyro_range_rad_s: float = 0.0,
     **settings: Any,
 ) -> PairResult:
-    """footnav.track_pair on arrays; the right's clock from the gait when estimate_clock."""
+    """footnav.track_pair on arrays; the right's clock from the gait when estimate_clock; each
+    foot's gyro range as its file states it (0: none)."""
 
 def _same_recording(left_path: str, right_path: str) -> bool:
     """Whether the two paths are one file."""

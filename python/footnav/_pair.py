@@ -28,20 +28,20 @@ def _sensors(sensor):
 
 
 def _arrays(foot, recording, sensor, read_options):
-    """(t, accel, gyro, mag, path or None) of one foot's recording."""
+    """(t, accel, gyro, mag, gyro range the file states or 0, path or None) of one foot's recording."""
     if isinstance(recording, (str, os.PathLike)):
         opts = dict(read_options)
         rec = _core.read(os.fspath(recording), opts.pop("format", "auto"), sensor, **opts)
-        return rec.t, rec.accel, rec.gyro, rec.mag, os.fspath(recording)
+        return rec.t, rec.accel, rec.gyro, rec.mag, rec.gyro_range_rad_s, os.fspath(recording)
     if read_options:
         raise ValueError(f"track_pair: {', '.join(read_options)} apply to recording paths, not to the {foot} "
                          "foot's arrays")
     if isinstance(recording, _core.Recording):
-        return recording.t, recording.accel, recording.gyro, recording.mag, recording.path
+        return recording.t, recording.accel, recording.gyro, recording.mag, recording.gyro_range_rad_s, recording.path
     if isinstance(recording, (tuple, list)) and len(recording) in (3, 4):
         t, accel, gyro = recording[:3]
         mag = recording[3] if len(recording) == 4 else None
-        return t, accel, gyro, mag, None
+        return t, accel, gyro, mag, 0.0, None
     raise ValueError(f"track_pair: the {foot} foot: expected a recording path, a footnav.Recording, or a tuple "
                      "(t, accel, gyro[, mag]) of arrays as for footnav.track")
 
@@ -91,8 +91,8 @@ def track_pair(left: FootRecording, right: FootRecording, method: str = _core.DE
     left_sensor, right_sensor = _sensors(sensor)
     if sensor is not None and not any(isinstance(r, (str, os.PathLike)) for r in (left, right)):
         raise ValueError("track_pair: sensor applies to recording paths, not to arrays")
-    *left_arrays, left_path = _arrays("left", left, left_sensor, given)
-    *right_arrays, right_path = _arrays("right", right, right_sensor, given)
+    *left_arrays, left_range, left_path = _arrays("left", left, left_sensor, given)
+    *right_arrays, right_range, right_path = _arrays("right", right, right_sensor, given)
     if clock == "auto":
         same = left_path and right_path and _core._same_recording(left_path, right_path)
         estimate = not same
@@ -100,4 +100,5 @@ def track_pair(left: FootRecording, right: FootRecording, method: str = _core.DE
         estimate = clock == "gait"
     return _core._track_pair(*left_arrays, *right_arrays, method, check_finite=check_finite, fuse=fuse,
                              leg_length_m=leg_length_m, reach_m=reach_m,
-                             initial_separation_m=initial_separation_m, estimate_clock=estimate, **merged)
+                             initial_separation_m=initial_separation_m, estimate_clock=estimate,
+                             left_gyro_range_rad_s=left_range, right_gyro_range_rad_s=right_range, **merged)

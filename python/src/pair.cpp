@@ -94,7 +94,8 @@ void check_length(const char* name, const std::optional<double>& v) {
 PyPairResult track_pair(py::handle lt, py::handle la, py::handle lg, py::handle lm, py::handle rt, py::handle ra,
                         py::handle rg, py::handle rm, const std::string& method, bool check_finite, bool fuse,
                         const std::optional<double>& leg_length_m, const std::optional<double>& reach_m,
-                        double initial_separation_m, bool estimate_clock, const py::kwargs& settings) {
+                        double initial_separation_m, bool estimate_clock, double left_gyro_range_rad_s,
+                        double right_gyro_range_rad_s, const py::kwargs& settings) {
   check_method(method);
   pipeline::PairOptions options;
   options.track.method = method;
@@ -109,6 +110,8 @@ PyPairResult track_pair(py::handle lt, py::handle la, py::handle lg, py::handle 
   options.frame.initial_separation_m = core::real(initial_separation_m);
   options.separation.lateral_centre_m = core::real(initial_separation_m);
   options.estimate_clock = estimate_clock;
+  options.left_gyro_range_rad_s = left_gyro_range_rad_s;  // what each foot's file states (0: none)
+  options.right_gyro_range_rad_s = right_gyro_range_rad_s;
   const std::vector<core::ImuSample> left = samples_from_arrays(lt, la, lg, lm, check_finite);
   const std::vector<core::ImuSample> right = samples_from_arrays(rt, ra, rg, rm, check_finite);
   pipeline::PairResult r;
@@ -184,9 +187,11 @@ moved into it) and on the left's clock:
         py::arg("check_finite") = true, py::arg("fuse") = true, py::arg("leg_length_m") = py::none(),
         py::arg("reach_m") = py::none(),
         py::arg("initial_separation_m") = double(core::PairFrameSettings{}.initial_separation_m),
-        py::arg("estimate_clock") = false, R"doc(
+        py::arg("estimate_clock") = false, py::arg("left_gyro_range_rad_s") = 0.0,
+        py::arg("right_gyro_range_rad_s") = 0.0, R"doc(
 footnav.track_pair on arrays: each foot's t, accel, gyro, mag as for footnav.track; the right's
-clock aligned from the gait when estimate_clock, else taken as the left's. Returns a
+clock aligned from the gait when estimate_clock, else taken as the left's; each foot's gyro
+range as its file states it (rad/s, 0: none; the setting gyro_range_rad_s wins). Returns a
 footnav.PairResult.
 )doc");
   m.def("_same_recording", &pipeline::same_recording, py::arg("left_path"), py::arg("right_path"),
