@@ -59,6 +59,7 @@ ManifestReport run_manifest_report(const eval::Manifest& manifest, const std::st
     options.method = method;
     options.record_diagnostics = true;
     options.gait = true;  // the gait section's strides
+    pipeline::take_stated_gyro_range(rec.value().gyro_range_rad_s, &options);
     const pipeline::TrackResult tracked = pipeline::track(samples, options);
     if (!tracked.error.empty()) {
       res.error = tracked.error;
