@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "board.hpp"
+#include "device_float_check.hpp"
 #include "footnav/core/paper/paper_tracker.hpp"
 #include "tracker_report.hpp"
 #include "walk_table.inc"  // kWalkConfig, kWalk[], kWalkSamples (generated)
@@ -52,6 +53,7 @@ int main() {
   const uint32_t ipt = instructions_per_1024_ticks();
   Line().text("footnav-fw walk samples=").integer(kWalkSamples).text(" real_bytes=")
       .integer(sizeof(footnav::core::real)).text(" instr_per_1024_ticks=").integer(ipt).send();
+  check_device_float(ipt);
   run_walk("paper", paper, kWalk, kWalkSamples, kWalkConfig, ipt);
   run_walk("paper-adaptive", paper_adaptive, kWalk, kWalkSamples, kWalkConfig, ipt);
 #if defined(FOOTNAV_FW_HAVE_ESKF)

@@ -12,6 +12,7 @@ footnav_add_test(footnav_core_tests
   test_mpu6050.cpp
   test_hmc5883l.cpp
   test_pair.cpp
+  test_device_float.cpp
 )
 target_link_libraries(footnav_core_tests PRIVATE footnav::core)
 

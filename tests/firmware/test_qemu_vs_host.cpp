@@ -327,6 +327,28 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
 #endif
 }
 
+// The image checks its Thumb-2 multiply-add (core/math/device_float.hpp) against the portable
+// code (tested against IEEE on the host, tests/core/test_device_float.cpp): equal to the bit on
+// every one of its triples, and cheaper than libgcc's multiply then add.
+TEST(Firmware, DeviceMultiplyAddMatchesItsPortableCode) {
+#if !defined(FOOTNAV_FW_WALK_ELF)
+  GTEST_SKIP() << "no arm-none-eabi-g++ / qemu-system-arm at configure time "
+                  "(scripts/install-deps.sh --cross)";
+#else
+  const std::string& text = run_qemu();
+  const size_t at = text.find("device_float checked=");
+  ASSERT_NE(at, std::string::npos) << "the image checks its multiply-add:\n" << text;
+  long checked = 0, differ = -1, fma_instr = 0, ieee_instr = 0;
+  ASSERT_EQ(std::sscanf(text.c_str() + at, "device_float checked=%ld differ=%ld fma_instr=%ld ieee_instr=%ld",
+                        &checked, &differ, &fma_instr, &ieee_instr), 4);
+  std::printf("device multiply-add: %ld triples, %ld differ from the portable code; %ld instructions a call "
+              "(libgcc's multiply then add %ld)\n", checked, differ, fma_instr, ieee_instr);
+  EXPECT_GE(checked, 10000);
+  EXPECT_EQ(differ, 0);
+  EXPECT_LT(fma_instr, ieee_instr);
+#endif
+}
+
 // The STM32F103 at 72 MHz reads a sample every 6 ms (166.7 Hz): the ESKF with the gait analysis
 // beside it must take at most 250 000 instructions on any one sample (3.5 ms at one instruction
 // a cycle, the rest of the period for the sensors' reads and the radio) and 72 000 on average

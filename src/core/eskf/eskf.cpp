@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "footnav/core/math/conventions.hpp"
+#include "footnav/core/math/device_float.hpp"
 
 namespace footnav::core {
 
@@ -54,10 +55,29 @@ bool nonzero_bits(real x) {
 void scalar_update_upper(const real* ph, real S, real y, EskfMatrix* P, EskfVector* dx) {
   const real inv_s = real(1) / S;
   for (int i = 0; i < kEskfStates; ++i) {
-    const real k = ph[i] * inv_s;
-    dx->a[i][0] += k * y;
-    for (int j = i; j < kEskfStates; ++j) P->a[i][j] -= k * ph[j];
+    // P - k ph is -k ph + P to the bit: the device's multiply-add (math/device_float.hpp).
+    const real k = ph[i] * inv_s, minus_k = -k;
+    dx->a[i][0] = fma_real(k, y, dx->a[i][0]);
+    for (int j = i; j < kEskfStates; ++j) P->a[i][j] = fma_real(minus_k, ph[j], P->a[i][j]);
   }
+}
+
+// acc + (b0 y0 + b1 y1 + b2 y2) and acc + (p x + q y): on the device multiply-adds into acc
+// (math/device_float.hpp, one rounding each), on the host these expressions as they were.
+real add_dot3(real acc, const real* b, real y0, real y1, real y2) {
+#if defined(FOOTNAV_DEVICE_FLOAT)
+  return fma_real(b[2], y2, fma_real(b[1], y1, fma_real(b[0], y0, acc)));
+#else
+  return acc + (b[0] * y0 + b[1] * y1 + b[2] * y2);
+#endif
+}
+
+real add_dot2(real acc, real p, real x, real q, real y) {
+#if defined(FOOTNAV_DEVICE_FLOAT)
+  return fma_real(q, y, fma_real(p, x, acc));
+#else
+  return acc + (p * x + q * y);
+#endif
 }
 
 void mirror_upper(EskfMatrix* P) {
@@ -95,36 +115,44 @@ void eskf_propagate_covariance(const EskfTransition& tr, EskfMatrix* P) {
   real (*a)[kEskfStates] = P->a;
   // M = F P, in place, rows p, v, theta (each reads rows not yet modified), only the columns
   // the upper triangle of M F^T reads: row block p all, v from v on, theta from theta on.
+  // x += dt y as fma_real(dt, y, x) (the same to the bit on the host; the device's multiply-add,
+  // math/device_float.hpp), the sums through add_dot3 / add_dot2.
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < kEskfStates; ++j) a[kEskfP + i][j] += dt * a[kEskfV + i][j];
+    for (int j = 0; j < kEskfStates; ++j) a[kEskfP + i][j] = fma_real(dt, a[kEskfV + i][j], a[kEskfP + i][j]);
   for (int j = kEskfV; j < kEskfStates; ++j) {
     const real x0 = a[kEskfTheta][j], x1 = a[kEskfTheta + 1][j], x2 = a[kEskfTheta + 2][j];
-    a[kEskfV][j] += a01 * x1 + a02 * x2;
-    a[kEskfV + 1][j] += a10 * x0 + a12 * x2;
-    a[kEskfV + 2][j] += a20 * x0 + a21 * x1;
+    a[kEskfV][j] = add_dot2(a[kEskfV][j], a01, x1, a02, x2);
+    a[kEskfV + 1][j] = add_dot2(a[kEskfV + 1][j], a10, x0, a12, x2);
+    a[kEskfV + 2][j] = add_dot2(a[kEskfV + 2][j], a20, x0, a21, x1);
   }
   for (int j = kEskfV; j < kEskfStates; ++j) {
     const real y0 = a[kEskfBa][j], y1 = a[kEskfBa + 1][j], y2 = a[kEskfBa + 2][j];
-    for (int i = 0; i < 3; ++i) a[kEskfV + i][j] += B.m[i][0] * y0 + B.m[i][1] * y1 + B.m[i][2] * y2;
+    for (int i = 0; i < 3; ++i) a[kEskfV + i][j] = add_dot3(a[kEskfV + i][j], B.m[i], y0, y1, y2);
   }
   for (int j = kEskfTheta; j < kEskfStates; ++j) {
     const real y0 = a[kEskfBg][j], y1 = a[kEskfBg + 1][j], y2 = a[kEskfBg + 2][j];
-    for (int i = 0; i < 3; ++i) a[kEskfTheta + i][j] += B.m[i][0] * y0 + B.m[i][1] * y1 + B.m[i][2] * y2;
+    for (int i = 0; i < 3; ++i) a[kEskfTheta + i][j] = add_dot3(a[kEskfTheta + i][j], B.m[i], y0, y1, y2);
   }
   // P' = M F^T as column operations on M, only where j >= i, columns p, v, theta in that order
   // (each reads columns not yet modified); the columns of the biases are M's.
   for (int i = 0; i < kEskfP + 3; ++i)
-    for (int k = 0; k < 3; ++k) a[i][kEskfP + k] += dt * a[i][kEskfV + k];
+    for (int k = 0; k < 3; ++k) a[i][kEskfP + k] = fma_real(dt, a[i][kEskfV + k], a[i][kEskfP + k]);
   for (int i = 0; i < kEskfV + 3; ++i) {
     const real x0 = a[i][kEskfTheta], x1 = a[i][kEskfTheta + 1], x2 = a[i][kEskfTheta + 2];
     const real y0 = a[i][kEskfBa], y1 = a[i][kEskfBa + 1], y2 = a[i][kEskfBa + 2];
+#if defined(FOOTNAV_DEVICE_FLOAT)
+    a[i][kEskfV] = add_dot2(add_dot3(a[i][kEskfV], B.m[0], y0, y1, y2), a01, x1, a02, x2);
+    a[i][kEskfV + 1] = add_dot2(add_dot3(a[i][kEskfV + 1], B.m[1], y0, y1, y2), a10, x0, a12, x2);
+    a[i][kEskfV + 2] = add_dot2(add_dot3(a[i][kEskfV + 2], B.m[2], y0, y1, y2), a20, x0, a21, x1);
+#else
     a[i][kEskfV] += B.m[0][0] * y0 + (a01 * x1 + B.m[0][1] * y1) + (a02 * x2 + B.m[0][2] * y2);
     a[i][kEskfV + 1] += (a10 * x0 + B.m[1][0] * y0) + B.m[1][1] * y1 + (a12 * x2 + B.m[1][2] * y2);
     a[i][kEskfV + 2] += (a20 * x0 + B.m[2][0] * y0) + (a21 * x1 + B.m[2][1] * y1) + B.m[2][2] * y2;
+#endif
   }
   for (int i = 0; i < kEskfTheta + 3; ++i) {
     const real y0 = a[i][kEskfBg], y1 = a[i][kEskfBg + 1], y2 = a[i][kEskfBg + 2];
-    for (int k = 0; k < 3; ++k) a[i][kEskfTheta + k] += B.m[k][0] * y0 + B.m[k][1] * y1 + B.m[k][2] * y2;
+    for (int k = 0; k < 3; ++k) a[i][kEskfTheta + k] = add_dot3(a[i][kEskfTheta + k], B.m[k], y0, y1, y2);
   }
   for (int i = 1; i < kEskfStates; ++i)
     for (int j = 0; j < i; ++j) a[i][j] = a[j][i];
@@ -289,12 +317,12 @@ real Eskf::project(const EskfVector& h, real noise_var, EskfVector* Ph) const {
     real s = 0;
     for (int k = 0; k < n; ++k) {
       const int c = nz[k];
-      s += (i <= c ? P_.a[i][c] : P_.a[c][i]) * h.a[c][0];
+      s = fma_real(i <= c ? P_.a[i][c] : P_.a[c][i], h.a[c][0], s);
     }
     Ph->a[i][0] = s;
   }
   real S = noise_var;
-  for (int k = 0; k < n; ++k) S += h.a[nz[k]][0] * Ph->a[nz[k]][0];
+  for (int k = 0; k < n; ++k) S = fma_real(h.a[nz[k]][0], Ph->a[nz[k]][0], S);
   return S;
 }
 
