@@ -72,41 +72,40 @@ TEST(DeviceFloat, SumIsTheIeeeSum) {
 }
 
 TEST(DeviceFloat, MultiplyAddWithinOneUlpOfTheFusedResult) {
-  // Against a * b + c rounded once; the product's bits beyond 32 survive only as a sticky bit,
-  // so where the sum cancels most of them the error grows relative to the result, but stays
-  // within 2^-29 of |a b| + |c| (the IEEE multiply then add: 2^-24 of |a b|).
+  // Against a * b + c rounded once. The product is kept to 29 bits (bits beyond as a sticky
+  // bit), so where the sum cancels most of it the error grows relative to the result, but stays
+  // within 2^-27 of |a b| + |c| (the IEEE multiply then add: 2^-24 of |a b|).
   std::mt19937 rng(13);
   int64_t worst_ulp = 0, worst_ulp_ieee = 0;
-  double worst_rel = 0;
+  double worst_cancel = 0, worst_cancel_ieee = 0;  // error / ((|a b| + |c|) 2^-24)
   int exact = 0, total = 0;
   for (int n = 0; n < 400000; ++n) {
     const float a = random_float(rng, -20, 20), b = random_float(rng, -20, 20);
-    float c = random_float(rng, -40, 40);
-    if (n % 3 == 0) c = -float(double(a) * double(b)) * (1.0f + random_float(rng, -30, -2));  // near cancellation
+    const bool cancel = n % 3 == 0;
+    const float c = cancel ? -float(double(a) * double(b)) * (1.0f + random_float(rng, -30, -2))
+                           : random_float(rng, -40, 40);
     const double exact_sum = double(a) * double(b) + double(c);
     if (!normal_result(exact_sum)) continue;
     const float r = soft_fma(a, b, c), f = fused(a, b, c);
-    const double bound = std::ldexp(std::fabs(double(a) * double(b)) + std::fabs(double(c)), -29) +
-                         std::ldexp(std::fabs(exact_sum), -24);
-    ASSERT_LE(std::fabs(double(r) - exact_sum), bound) << a << " " << b << " " << c;
-    worst_rel = std::max(worst_rel, std::fabs(double(r) - exact_sum) / std::fabs(exact_sum));
-    const int64_t d = ulp_distance(r, f);
+    const double size = std::fabs(double(a) * double(b)) + std::fabs(double(c));
+    const double err = std::fabs(double(r) - exact_sum);
+    ASSERT_LE(err, std::ldexp(size, -27) + std::ldexp(std::fabs(exact_sum), -24)) << a << " " << b << " " << c;
+    if (cancel || (a * b < 0) != (c < 0)) {  // opposite signs: the sum may cancel
+      worst_cancel = std::max(worst_cancel, err / std::ldexp(size, -24));
+      worst_cancel_ieee = std::max(worst_cancel_ieee, std::fabs(double(a * b + c) - exact_sum) / std::ldexp(size, -24));
+      continue;
+    }
+    const int64_t d = ulp_distance(r, f);  // same signs: no cancellation, within 1 ulp
+    ASSERT_LE(d, 1) << a << " " << b << " " << c;
     worst_ulp = std::max(worst_ulp, d);
     worst_ulp_ieee = std::max(worst_ulp_ieee, ulp_distance(a * b + c, f));
     exact += d == 0;
     ++total;
   }
-  std::printf("soft_fma vs the fused result: %d of %d equal, max %lld ulp, max relative error %.3g; "
-              "IEEE multiply then add: max %lld ulp\n",
-              exact, total, static_cast<long long>(worst_ulp), worst_rel, static_cast<long long>(worst_ulp_ieee));
-  // Away from cancellation (|c| and |a b| far apart or of one sign) within 1 ulp.
-  std::mt19937 rng2(14);
-  for (int n = 0; n < 200000; ++n) {
-    const float a = random_float(rng2, -20, 20), b = random_float(rng2, -20, 20);
-    const float c = std::copysign(random_float(rng2, -40, 40), a * b);
-    if (!normal_result(double(a) * double(b) + double(c))) continue;
-    ASSERT_LE(ulp_distance(soft_fma(a, b, c), fused(a, b, c)), 1) << a << " " << b << " " << c;
-  }
+  std::printf("soft_fma vs the fused result, same signs: %d of %d equal, max %lld ulp (IEEE multiply then add: max %lld ulp); "
+              "opposite signs max error %.3f of (|ab| + |c|) 2^-24 (IEEE: %.3f)\n",
+              exact, total, static_cast<long long>(worst_ulp), static_cast<long long>(worst_ulp_ieee), worst_cancel,
+              worst_cancel_ieee);
 }
 
 TEST(DeviceFloat, EdgeValues) {

@@ -62,36 +62,43 @@ inline int leading_zeros(uint32_t x) {  // x != 0
 #define FOOTNAV_DF_COLD inline
 #endif
 
-// The working mantissas have their leading one at bit 30 (room for a sum's carry), 7 bits
-// below the float's 24, the lowest of them sticky (set when anything below it is not zero);
-// e is the biased exponent of m / 2^30, s the sign in bit 31.
+// The operands are held with their leading one at bit 28 (c, a + c) or at 28 or 29 (a
+// product, not normalised), e the biased exponent of m / 2^28: their sum stays below 2^31.
+// Bit 0 is sticky: set when anything below it is not zero. The result is normalised with CLZ
+// to its leading one at bit 30, 7 bits below the float's 24, and rounded there once.
 
 // 1 <= biased exponent <= 254: neither zero, denormal, infinite nor NaN.
 FOOTNAV_DF_INLINE bool normal(uint32_t u) { return ((u >> 23) & 0xFFu) - 1u < 0xFEu; }
 
-// A normal float's mantissa in the working format.
-FOOTNAV_DF_INLINE uint32_t working_mantissa(uint32_t u) { return ((u << 8) | 0x80000000u) >> 1; }
+// A normal float's mantissa, leading one at bit 28.
+FOOTNAV_DF_INLINE uint32_t working_mantissa(uint32_t u) { return ((u << 8) | 0x80000000u) >> 3; }
 
-// Round to nearest, ties to even, on the 7 bits below the float's mantissa, and pack:
-// infinity above the float's range, zero below it (no denormals). The range is checked on the
-// exponent before rounding: a mantissa rounded up to 2^24 carries into the exponent's field
-// (to an infinity from the largest exponent), and one just below the smallest normal is zero.
+// Round to nearest, ties to even, on the 7 bits below the float's mantissa (m's leading one at
+// bit 30), and pack: infinity above the float's range, zero below it (no denormals). The range
+// is checked on the exponent before rounding: a mantissa rounded up to 2^24 carries into the
+// exponent's field (to an infinity from the largest exponent), one just below the smallest
+// normal is zero.
 FOOTNAV_DF_INLINE float round_pack(uint32_t m, int e, uint32_t s) {
   if (uint32_t(e - 1) >= 0xFEu) return float_of(e <= 0 ? s : (s | 0x7F800000u));
   m = (m + 0x3Fu + ((m >> 7) & 1u)) >> 7;
   return float_of(s | ((uint32_t(e - 1) << 23) + m));
 }
 
-// The product of two normal floats in the working format (exact but for the sticky bit).
-FOOTNAV_DF_INLINE uint32_t product_mantissa(uint32_t ua, uint32_t ub, int* e) {
-  const uint64_t p = uint64_t((ua << 8) | 0x80000000u) * uint64_t((ub << 8) | 0x80000000u);
-  const uint32_t hi = uint32_t(p >> 32) | (uint32_t(p) != 0);  // in [2^30, 2^32)
-  const uint32_t top = hi >> 31;
-  *e = int((ua >> 23) & 0xFFu) + int((ub >> 23) & 0xFFu) - 127 + int(top);
-  return (hi >> top) | (hi & 1u);
+// m (nonzero, below 2^31) 2^(e - 155) normalised and rounded.
+FOOTNAV_DF_INLINE float normalise_round_pack(uint32_t m, int e, uint32_t s) {
+  const int n = leading_zeros(m) - 1;
+  return round_pack(m << n, e + 2 - n, s);
 }
 
-// m 2^(e-157) (sign s) + mc 2^(ec-157) (sign sc), rounded once.
+// The product of two normal floats, its leading one at bit 28 or 29 (exact but for the sticky
+// bit), e = ea + eb - 127.
+FOOTNAV_DF_INLINE uint32_t product_mantissa(uint32_t ua, uint32_t ub, int* e) {
+  const uint64_t p = uint64_t((ua << 8) | 0x80000000u) * uint64_t(((ub << 8) | 0x80000000u) >> 2);
+  *e = int((ua >> 23) & 0xFFu) + int((ub >> 23) & 0xFFu) - 127;
+  return uint32_t(p >> 32) | (uint32_t(p) != 0);  // in [2^28, 2^30)
+}
+
+// m 2^(e-155) (sign s) + mc 2^(ec-155) (sign sc), rounded once.
 FOOTNAV_DF_INLINE float add_working(uint32_t m, int e, uint32_t s, uint32_t mc, int ec, uint32_t sc) {
   const uint32_t differ = (s ^ sc) >> 31;
   int d = e - ec;
@@ -109,9 +116,6 @@ FOOTNAV_DF_INLINE float add_working(uint32_t m, int e, uint32_t s, uint32_t mc, 
     mc = (mc >> d) | ((mc & ~(0xFFFFFFFFu << d)) != 0);
   if (!differ) {
     m += mc;
-    const uint32_t carry = m >> 31;
-    m = (m >> carry) | (m & 1u);
-    e += int(carry);
   } else {
     if (m < mc) {  // only with equal exponents
       m = mc - m;
@@ -120,11 +124,8 @@ FOOTNAV_DF_INLINE float add_working(uint32_t m, int e, uint32_t s, uint32_t mc, 
       m -= mc;
     }
     if (m == 0) return 0.0f;
-    const int n = leading_zeros(m) - 1;
-    m <<= n;
-    e -= n;
   }
-  return round_pack(m, e, s);
+  return normalise_round_pack(m, e, s);
 }
 
 // The cases the fast paths leave out: a zero or denormal (as zero), an infinity or NaN (IEEE).
@@ -156,7 +157,7 @@ FOOTNAV_DF_OUTLINE float soft_mul(float a, float b) {
   if (!normal(ua) || !normal(ub)) return mul_special(a, b);
   int e;
   const uint32_t m = product_mantissa(ua, ub, &e);
-  return round_pack(m, e, (ua ^ ub) & 0x80000000u);
+  return normalise_round_pack(m, e, (ua ^ ub) & 0x80000000u);
 }
 
 // a + c, rounded to nearest: IEEE's result for normal inputs and results.
@@ -203,33 +204,29 @@ __attribute__((naked, noinline)) inline float device_fma(float, float, float) {
       "it lo\n"
       "cmplo r12, #254\n"
       "bhs 9f\n"
-      "add r3, r3, r12\n"  // ea + eb - 2
+      "add r3, r3, r12\n"
+      "subs r3, r3, #125\n"  // e = ea + eb - 127
       "ubfx r12, r2, #23, #8\n"
       "cmp r12, #255\n"
       "beq 9f\n"
       "push {r4, r5, lr}\n"
-      // The product's mantissa, leading one at bit 30, sticky bit 0; r4 its sign (bit 31).
+      // The product's mantissa, leading one at bit 28 or 29, sticky bit 0; r4 its sign (bit 31).
       "eor r4, r0, r1\n"
       "lsls r0, r0, #8\n"
       "orr r0, r0, #0x80000000\n"
       "lsls r1, r1, #8\n"
       "orr r1, r1, #0x80000000\n"
+      "lsrs r1, r1, #2\n"
       "umull r1, r0, r0, r1\n"
       "cmp r1, #0\n"
       "it ne\n"
       "orrne r0, r0, #1\n"
-      "lsrs r1, r0, #31\n"
-      "and r5, r0, #1\n"
-      "lsrs r0, r0, r1\n"
-      "orrs r0, r0, r5\n"
-      "adds r3, r3, r1\n"
-      "subs r3, r3, #125\n"  // r3: the product's biased exponent
       "cmp r12, #0\n"
-      "beq 5f\n"  // c zero: round the product
-      // c's mantissa in r1; r2 bit 31: the signs differ.
+      "beq 4f\n"  // c zero: round the product
+      // c's mantissa in r1, leading one at bit 28; r2 bit 31: the signs differ.
       "lsls r1, r2, #8\n"
       "orr r1, r1, #0x80000000\n"
-      "lsrs r1, r1, #1\n"
+      "lsrs r1, r1, #3\n"
       "eors r2, r2, r4\n"
       "subs r5, r3, r12\n"  // d = e - ec
       "bmi 7f\n"
@@ -246,28 +243,22 @@ __attribute__((naked, noinline)) inline float device_fma(float, float, float) {
       "2:\n"
       "cmp r2, #0\n"
       "bmi 3f\n"
-      // Same signs: add, a carry to bit 31 shifts right keeping the sticky bit.
-      "adds r0, r0, r1\n"
-      "lsrs r1, r0, #31\n"
-      "and r5, r0, #1\n"
-      "lsrs r0, r0, r1\n"
-      "orrs r0, r0, r5\n"
-      "adds r3, r3, r1\n"
-      "b 5f\n"
-      // Signs differ: subtract (a borrow only with equal exponents), normalise with CLZ.
+      "adds r0, r0, r1\n"  // same signs: the sum, below 2^31
+      "b 4f\n"
+      // Signs differ: subtract (a borrow only with equal exponents).
       "3:\n"
       "subs r0, r0, r1\n"
       "bcc 6f\n"
       "beq 10f\n"
+      // Normalise with CLZ, leading one to bit 30: r3 = e + 1 - n is the result's exponent - 1.
       "4:\n"
       "clz r1, r0\n"
       "subs r1, r1, #1\n"
       "lsls r0, r0, r1\n"
       "subs r3, r3, r1\n"
+      "adds r3, r3, #1\n"
       // Out of range: zero or infinity. Else round to nearest even on the low 7 bits and
       // pack, the mantissa's leading one (or a rounding's carry) added into the exponent.
-      "5:\n"
-      "subs r3, r3, #1\n"
       "and r4, r4, #0x80000000\n"
       "cmp r3, #254\n"
       "bhs 11f\n"
