@@ -303,3 +303,7 @@ inline real fma_real(real a, real b, real c) { return a * b + c; }
 #endif
 
 }  // namespace footnav::core
+
+#undef FOOTNAV_DF_INLINE
+#undef FOOTNAV_DF_OUTLINE
+#undef FOOTNAV_DF_COLD
