@@ -354,8 +354,8 @@ TEST(Firmware, DeviceMultiplyAddMatchesItsPortableCode) {
 // a cycle, the rest of the period for the sensors' reads and the radio) and 72 000 on average
 // (1 ms, so that a 400 Hz sensor fits too). The default ESKF (the rolling contact and the still
 // foot's heading rate), the one without them and the default with the covariance every third
-// sample (eskf-device). The mean is not met yet (measured 110 k for the default, 86 k for
-// eskf-device, docs/firmware.md): it is held as a regression guard at 120 k until it is.
+// sample (eskf-device). The mean is not met yet (measured 106 k for the default, 83 k for
+// eskf-device, docs/firmware.md): it is held as a regression guard at 115 k until it is.
 TEST(Firmware, EskfWithGaitKeepsTheDevicesTimeBudget) {
 #if !defined(FOOTNAV_FW_WALK_ELF) || !defined(FOOTNAV_FW_HAVE_ESKF)
   GTEST_SKIP() << "no walk image with the ESKF (scripts/install-deps.sh --cross)";
@@ -369,7 +369,7 @@ TEST(Firmware, EskfWithGaitKeepsTheDevicesTimeBudget) {
                 name, fw.total_instr_per_sample, fw.total_instr_max, fw.instr_per_sample, fw.instr_max,
                 fw.gait_instr_per_sample, fw.gait_instr_max);
     EXPECT_LE(fw.total_instr_max, 250000) << "instructions on the costliest sample";
-    EXPECT_LE(fw.total_instr_per_sample, 120000) << "instructions per sample on average (the budget is 72 000)";
+    EXPECT_LE(fw.total_instr_per_sample, 115000) << "instructions per sample on average (the budget is 72 000)";
   }
 #endif
 }

@@ -191,8 +191,10 @@ extern "C" __attribute__((used, noinline)) inline float footnav_soft_fma_slow(fl
 }
 
 // soft_fma in Thumb-2, the same algorithm to the bit (the walk image checks it against the
-// portable code: firmware/walk_main.cpp): r0 = a, r1 = b, r2 = c, the result in r0. The
-// normal path is some 45 instructions, against some 80 for libgcc's multiply then add.
+// portable code: firmware/device_float_check.hpp): r0 = a, r1 = b, r2 = c, the result in r0.
+// The normal path is some 60 instructions with the call (timed in a loop with its loads and
+// store: 67, libgcc's multiply then add 89). The path where c has the larger exponent (an
+// accumulator taking a small product, the covariance's usual case) aligns the product in place.
 __attribute__((naked, noinline)) inline float device_fma(float, float, float) {
   asm volatile(
       // Exponents: a and b must be normal, c normal or zero (a zero c is the product alone).
@@ -235,9 +237,8 @@ __attribute__((naked, noinline)) inline float device_fma(float, float, float) {
       "cmp r5, #31\n"
       "bhs 8f\n"
       "rsb r12, r5, #32\n"
-      "lsl r12, r1, r12\n"  // the bits shifted out (none for d = 0: a shift by 32 is zero)
-      "lsrs r1, r1, r5\n"
-      "cmp r12, #0\n"
+      "lsls r12, r1, r12\n"  // the bits shifted out (none for d = 0: a shift by 32 is zero)
+      "lsr r1, r1, r5\n"     // (no flags: the sticky bit's test reads the lsls')
       "it ne\n"
       "orrne r1, r1, #1\n"
       "2:\n"
@@ -250,6 +251,22 @@ __attribute__((naked, noinline)) inline float device_fma(float, float, float) {
       "subs r0, r0, r1\n"
       "bcc 6f\n"
       "beq 10f\n"
+      "b 4f\n"
+      "7:\n"  // c the larger (the accumulator, mostly): align the product to it instead,
+      "rsbs r5, r5, #0\n"  // its exponent and sign
+      "mov r3, r12\n"
+      "eors r4, r4, r2\n"
+      "cmp r5, #31\n"
+      "bhs 12f\n"
+      "rsb r12, r5, #32\n"
+      "lsls r12, r0, r12\n"
+      "lsr r0, r0, r5\n"
+      "it ne\n"
+      "orrne r0, r0, #1\n"
+      "13:\n"
+      "cmp r2, #0\n"
+      "bmi 14f\n"
+      "adds r0, r0, r1\n"
       // Normalise with CLZ, leading one to bit 30: r3 = e + 1 - n is the result's exponent - 1.
       "4:\n"
       "clz r1, r0\n"
@@ -268,18 +285,19 @@ __attribute__((naked, noinline)) inline float device_fma(float, float, float) {
       "add r4, r4, r3, lsl #23\n"
       "add r0, r4, r0, lsr #7\n"
       "pop {r4, r5, pc}\n"
-      "6:\n"  // c's mantissa the larger: negate, c's sign
+      "14:\n"  // c minus the product: a borrow when the product's leading one is at bit 29
+      "subs r0, r1, r0\n"
+      "bcc 6f\n"
+      "bne 4b\n"
+      "movs r0, #0\n"
+      "pop {r4, r5, pc}\n"
+      "12:\n"
+      "movs r0, #1\n"
+      "b 13b\n"
+      "6:\n"  // a borrow: negate, the other operand's sign
       "rsbs r0, r0, #0\n"
       "eor r4, r4, #0x80000000\n"
       "b 4b\n"
-      "7:\n"  // c the larger: swap, its exponent and sign
-      "rsbs r5, r5, #0\n"
-      "mov r3, r12\n"
-      "mov r12, r0\n"
-      "mov r0, r1\n"
-      "mov r1, r12\n"
-      "eors r4, r4, r2\n"
-      "b 1b\n"
       "8:\n"  // the smaller is below all the bits: only its sticky bit is left
       "movs r1, #1\n"
       "b 2b\n"
