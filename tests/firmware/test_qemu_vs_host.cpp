@@ -328,13 +328,35 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
 #endif
 }
 
+// The image checks its Thumb-2 multiply-add (core/math/device_float.hpp) against the portable
+// code (tested against IEEE on the host, tests/core/test_device_float.cpp): equal to the bit on
+// every one of its triples, and cheaper than libgcc's multiply then add.
+TEST(Firmware, DeviceMultiplyAddMatchesItsPortableCode) {
+#if !defined(FOOTNAV_FW_WALK_ELF)
+  GTEST_SKIP() << "no arm-none-eabi-g++ / qemu-system-arm at configure time "
+                  "(scripts/install-deps.sh --cross)";
+#else
+  const std::string& text = run_qemu();
+  const size_t at = text.find("device_float checked=");
+  ASSERT_NE(at, std::string::npos) << "the image checks its multiply-add:\n" << text;
+  long checked = 0, differ = -1, fma_instr = 0, ieee_instr = 0;
+  ASSERT_EQ(std::sscanf(text.c_str() + at, "device_float checked=%ld differ=%ld fma_instr=%ld ieee_instr=%ld",
+                        &checked, &differ, &fma_instr, &ieee_instr), 4);
+  std::printf("device multiply-add: %ld triples, %ld differ from the portable code; %ld instructions a call "
+              "(libgcc's multiply then add %ld)\n", checked, differ, fma_instr, ieee_instr);
+  EXPECT_GE(checked, 10000);
+  EXPECT_EQ(differ, 0);
+  EXPECT_LT(fma_instr, ieee_instr);
+#endif
+}
+
 // The STM32F103 at 72 MHz reads a sample every 6 ms (166.7 Hz): the ESKF with the gait analysis
 // beside it must take at most 250 000 instructions on any one sample (3.5 ms at one instruction
 // a cycle, the rest of the period for the sensors' reads and the radio) and 72 000 on average
 // (1 ms, so that a 400 Hz sensor fits too). The default ESKF (the rolling contact and the still
 // foot's heading rate), the one without them and the default with the covariance every third
-// sample (eskf-device). The mean is not met yet (measured 126 k for the default, 96 k for
-// eskf-device, docs/firmware.md): it is held as a regression guard at 135 k until it is.
+// sample (eskf-device). The mean is not met yet (measured 106 k for the default, 83 k for
+// eskf-device, docs/firmware.md): it is held as a regression guard at 115 k until it is.
 TEST(Firmware, EskfWithGaitKeepsTheDevicesTimeBudget) {
 #if !defined(FOOTNAV_FW_WALK_ELF) || !defined(FOOTNAV_FW_HAVE_ESKF)
   GTEST_SKIP() << "no walk image with the ESKF (scripts/install-deps.sh --cross)";
@@ -348,7 +370,7 @@ TEST(Firmware, EskfWithGaitKeepsTheDevicesTimeBudget) {
                 name, fw.total_instr_per_sample, fw.total_instr_max, fw.instr_per_sample, fw.instr_max,
                 fw.gait_instr_per_sample, fw.gait_instr_max);
     EXPECT_LE(fw.total_instr_max, 250000) << "instructions on the costliest sample";
-    EXPECT_LE(fw.total_instr_per_sample, 135000) << "instructions per sample on average (the budget is 72 000)";
+    EXPECT_LE(fw.total_instr_per_sample, 115000) << "instructions per sample on average (the budget is 72 000)";
   }
 #endif
 }
