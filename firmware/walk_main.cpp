@@ -28,7 +28,7 @@ footnav::core::PaperTracker paper_adaptive(adaptive_settings());
 // Each ESKF with the gyro's range of the configuration the walk is decoded with.
 footnav::core::EskfTrackerSettings walk_settings() {
   footnav::core::EskfTrackerSettings s;
-  s.gyro_clip.range_rad_s = footnav::fw::gyro_range_rad_s(kWalkConfig);
+  s.gate.gyro_full_scale_rad_s = footnav::fw::gyro_range_rad_s(kWalkConfig);
   return s;
 }
 footnav::core::EskfTrackerSettings without_contact_settings() {

@@ -27,8 +27,8 @@ class CollectSink : public TrackSink {
 }  // namespace
 
 void take_stated_gyro_range(double stated_rad_s, TrackOptions* options) {
-  core::real& range = options->eskf.gyro_clip.range_rad_s;
-  if (range < 0 && stated_rad_s > 0) range = core::real(stated_rad_s);
+  for (core::real* range : {&options->eskf.gate.gyro_full_scale_rad_s, &options->paper.gate.gyro_full_scale_rad_s})
+    if (*range < 0 && stated_rad_s > 0) *range = core::real(stated_rad_s);
 }
 
 TrackResult track(size_t count, const SampleAt& sample_at, const TrackOptions& options) {

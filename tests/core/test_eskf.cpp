@@ -471,7 +471,7 @@ TEST(EskfTracker, AKnownGyroRangeTurnsClippedReadingsIntoAttitudeNoise) {
   ASSERT_TRUE(sim.ok()) << sim.error;
   ASSERT_GT(sim.simulation.diagnostics.gyro_saturated, 100u);  // the walk does clip
   EskfTrackerSettings told;
-  told.gyro_clip.range_rad_s = real(250 * kDegToRad);
+  told.gate.gyro_full_scale_rad_s = real(250 * kDegToRad);
   EskfTracker blind, knowing(told);
   Pose a, b;
   for (const ImuSample& s : sim.simulation.samples) {

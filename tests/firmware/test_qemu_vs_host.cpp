@@ -308,7 +308,7 @@ TEST(Firmware, QemuCortexM3MatchesHostPaperTracker) {
 #if defined(FOOTNAV_FW_HAVE_ESKF)
   // Each ESKF run of the image with the gait analysis beside it, as walk_main.cpp runs them.
   auto compare_eskf = [&](footnav::core::EskfTrackerSettings settings, const char* name) {
-    settings.gyro_clip.range_rad_s = footnav::fw::gyro_range_rad_s(kWalkConfig);  // as the image sets it
+    settings.gate.gyro_full_scale_rad_s = footnav::fw::gyro_range_rad_s(kWalkConfig);  // as the image sets it
     footnav::core::EskfTracker eskf(settings);
     footnav::fw::WalkGait gait;
     const WalkRun host = run_host(eskf, &gait);

@@ -118,20 +118,20 @@ TEST(StreamTracker, UnknownMethodIsAnError) {
 // The range an input states reaches the ESKF unless a setting chose one: a value, or 0 (off).
 TEST(TakeStatedGyroRange, TheInputsRangeUnlessTheSettingChoseOne) {
   TrackOptions unset;
-  EXPECT_LT(unset.eskf.gyro_clip.range_rad_s, 0);  // the default: from the input
+  EXPECT_LT(unset.eskf.gate.gyro_full_scale_rad_s, 0);  // the default: from the input
   take_stated_gyro_range(4.37, &unset);
-  EXPECT_FLOAT_EQ(unset.eskf.gyro_clip.range_rad_s, 4.37f);
+  EXPECT_FLOAT_EQ(unset.eskf.gate.gyro_full_scale_rad_s, 4.37f);
   TrackOptions none;
   take_stated_gyro_range(0, &none);  // the input states none: still off
-  EXPECT_EQ(core::clipped_axes({100, 100, 100}, none.eskf.gyro_clip), 0u);
+  EXPECT_EQ(core::clipped_axes({100, 100, 100}, none.eskf.gate.gyro_full_scale_rad_s, none.eskf.gyro_clip), 0u);
   TrackOptions off;
-  off.eskf.gyro_clip.range_rad_s = 0;  // --set gyro_range_rad_s=0
+  off.eskf.gate.gyro_full_scale_rad_s = 0;  // --set gyro_range_rad_s=0
   take_stated_gyro_range(4.37, &off);
-  EXPECT_EQ(off.eskf.gyro_clip.range_rad_s, 0);
+  EXPECT_EQ(off.eskf.gate.gyro_full_scale_rad_s, 0);
   TrackOptions chosen;
-  chosen.eskf.gyro_clip.range_rad_s = 8.73f;
+  chosen.eskf.gate.gyro_full_scale_rad_s = 8.73f;
   take_stated_gyro_range(4.37, &chosen);
-  EXPECT_FLOAT_EQ(chosen.eskf.gyro_clip.range_rad_s, 8.73f);
+  EXPECT_FLOAT_EQ(chosen.eskf.gate.gyro_full_scale_rad_s, 8.73f);
 }
 
 }  // namespace

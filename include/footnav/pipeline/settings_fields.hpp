@@ -45,7 +45,7 @@ void visit_gate(core::SampleGateSettings& g, V&& v) {
   v("gyro_limit_rad_s", g.gyro_limit_rad_s);
   v("mag_limit_uT", g.mag_limit_uT);
   v("accel_full_scale_mps2", g.accel_full_scale_mps2);
-  v("gyro_full_scale_rad_s", g.gyro_full_scale_rad_s);
+  v("gyro_range_rad_s", g.gyro_full_scale_rad_s);
 }
 
 /// Calls v(name, field) for every field of the paper's settings, in the header's order.
@@ -150,7 +150,6 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("min_step_length_m", s.min_step_length_m);
   v("in_place_position_std_m", s.in_place_position_std_m);
   v("in_place_max_displacement_m", s.in_place_max_displacement_m);
-  v("gyro_range_rad_s", s.gyro_clip.range_rad_s);
   v("clipped_rate_std_rad_s", s.clipped_rate_std_rad_s);
   v("relevel_velocity_mps", s.relevel_velocity_mps);
   v("relevel_after_s", s.relevel_after_s);

@@ -91,7 +91,7 @@ struct TrackResult {
 };
 
 /// The gyro's full scale the input states (rad/s, e.g. io::Recording::gyro_range_rad_s; 0 when
-/// it states none) into options, unless a range was set (eskf.gyro_clip.range_rad_s >= 0: a
+/// it states none) into options, unless a range was set (gate.gyro_full_scale_rad_s >= 0: a
 /// `--set gyro_range_rad_s=X`, 0 turning it off). Every host path that tracks a recording calls it.
 void take_stated_gyro_range(double stated_rad_s, TrackOptions* options);
 

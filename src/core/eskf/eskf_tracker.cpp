@@ -300,7 +300,7 @@ TrackerOutput EskfTracker::push_stance(const ImuSample& in, const bool* given_st
   }
   const Vec3 p_before_w = last_pose_.p_w;
   filter_.predict(s.accel_b, s.gyro_b, dt);
-  if (const uint8_t clipped = clipped_axes(s.gyro_b, settings_.gyro_clip)) {
+  if (const uint8_t clipped = clipped_axes(s.gyro_b, settings_.gate.gyro_full_scale_rad_s, settings_.gyro_clip)) {
     // The rotation a clipped axis missed: unknown, as attitude noise about that axis.
     const real sd = settings_.clipped_rate_std_rad_s * dt;
     for (int k = 0; k < 3; ++k) {

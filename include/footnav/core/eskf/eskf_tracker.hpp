@@ -66,7 +66,7 @@ struct EskfTrackerSettings {
   real min_step_length_m = real(0);          ///< m: a swing moving the foot less (horizontally) is not a step
   real in_place_position_std_m = real(0.01); ///< m: sigma of the zero-displacement update after a swing in place
   real in_place_max_displacement_m = real(0.2);  ///< m: a swing in place that integrated this far is a step after all (0: no limit)
-  GyroClipSettings gyro_clip;                ///< the gyro's range: readings at it are clipped (gyro_clip.hpp)
+  GyroClipSettings gyro_clip;                ///< readings at the gyro's range (gate.gyro_full_scale_rad_s) are clipped (gyro_clip.hpp)
   real clipped_rate_std_rad_s = real(3);     ///< rad/s: the rate a clipped reading missed, as attitude noise (docs/eskf.md)
   real relevel_velocity_mps = real(0.05);    ///< m/s: ZUPTs finding the foot faster than this ...
   real relevel_after_s = real(1.0);          ///< s: ... for this long of stance re-level the filter (attitude_resets)

@@ -14,16 +14,15 @@
 namespace footnav::core {
 
 struct GyroClipSettings {
-  /// rad/s: the sensor's full scale, from its configuration. 0: unknown, none clipped;
-  /// negative: the host takes the range the input states, if any (pipeline::take_stated_gyro_range).
-  real range_rad_s = -1;
   real margin = real(0.985);  ///< a reading within this fraction of the range is clipped (the maker's calibration moves it)
 };
 
-/// The axes of `gyro_b` that read at the range, as bits (1 << axis).
-inline uint8_t clipped_axes(const Vec3& gyro_b, const GyroClipSettings& s) {
-  if (!(s.range_rad_s > 0)) return 0;
-  const real limit = s.margin * s.range_rad_s;
+/// The axes of `gyro_b` that read at `range_rad_s`, the sensor's full scale
+/// (SampleGateSettings::gyro_full_scale_rad_s: not above 0 when unknown, none clipped), as bits
+/// (1 << axis).
+inline uint8_t clipped_axes(const Vec3& gyro_b, real range_rad_s, const GyroClipSettings& s) {
+  if (!(range_rad_s > 0)) return 0;
+  const real limit = s.margin * range_rad_s;
   uint8_t bits = 0;
   for (int k = 0; k < 3; ++k)
     if (gyro_b[k] >= limit || gyro_b[k] <= -limit) bits |= uint8_t(1u << k);

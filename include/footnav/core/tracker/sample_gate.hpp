@@ -24,7 +24,9 @@ struct SampleGateSettings {
   real mag_limit_uT = real(5000);      ///< uT, ~100 x the Earth's field (AK8963 range 4912 uT)
   /// Full-scale ranges for flagging saturation (a clipped sample is still used); 0 = unknown.
   real accel_full_scale_mps2 = 0;      ///< m/s^2
-  real gyro_full_scale_rad_s = 0;      ///< rad/s
+  /// rad/s: -1 the input's own (pipeline::take_stated_gyro_range), 0 unknown. The ESKF also
+  /// takes its clipped readings as attitude noise (gyro_clip.hpp).
+  real gyro_full_scale_rad_s = -1;
 };
 
 struct GatedSample {
