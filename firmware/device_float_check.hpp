@@ -64,7 +64,8 @@ inline void check_device_float(uint32_t instr_per_1024_ticks) {
   }
   // The cost on the covariance's kind of values: random triples without the special cases.
   constexpr int kTimed = 256;
-  static float xa[kTimed], xb[kTimed], xc[kTimed], out[kTimed];
+  static float xa[kTimed], xb[kTimed], xc[kTimed];
+  [[maybe_unused]] static volatile float out[kTimed];  // read by no one: volatile keeps the timed work
   for (int i = 0; i < kTimed; ++i) {
     xa[i] = random_float(&state, 10);
     xb[i] = random_float(&state, 10);

@@ -80,6 +80,13 @@ real add_dot2(real acc, real p, real x, real q, real y) {
 #endif
 }
 
+// var u u^T added to the 3x3 block of *P at `offset`.
+void add_outer(int offset, const Vec3& u, real var, EskfMatrix* P) {
+  const real c[3] = {u.x, u.y, u.z};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) P->a[offset + i][offset + j] += var * c[i] * c[j];
+}
+
 void mirror_upper(EskfMatrix* P) {
   for (int i = 1; i < kEskfStates; ++i)
     for (int j = 0; j < i; ++j) P->a[i][j] = P->a[j][i];
@@ -269,17 +276,11 @@ real Eskf::variance_along(int offset, const Vec3& u) const {
   return p;
 }
 
-void Eskf::add_variance_along(int offset, const Vec3& u, real var) {
-  const real c[3] = {u.x, u.y, u.z};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) P_.a[offset + i][offset + j] += var * c[i] * c[j];
-}
+void Eskf::add_variance_along(int offset, const Vec3& u, real var) { add_outer(offset, u, var, &P_); }
 
 void Eskf::add_process_variance_along(int offset, const Vec3& u, real var) {
-  add_variance_along(offset, u, var);
-  const real c[3] = {u.x, u.y, u.z};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) P_prior_.a[offset + i][offset + j] += var * c[i] * c[j];
+  add_outer(offset, u, var, &P_);
+  add_outer(offset, u, var, &P_prior_);
 }
 
 bool Eskf::update_block(int o, const Vec3& residual, const Vec3& noise_var) {
@@ -332,15 +333,11 @@ void Eskf::column(int index, EskfVector* Ph) const {
 }
 
 bool Eskf::update_scalar(const EskfVector& h, real residual, real noise_var) {
-  EskfVector Ph;
-  const real S = project(h, noise_var, &Ph);
-  return update_scalar_with(Ph, S, residual, nullptr);
+  return update_scalar_held(h, residual, noise_var, nullptr);
 }
 
 bool Eskf::update_state(int index, real residual, real noise_var) {
-  EskfVector Ph;  // P h^T: the column at index
-  column(index, &Ph);
-  return update_scalar_with(Ph, Ph.a[index][0] + noise_var, residual, nullptr);
+  return update_state_held(index, residual, noise_var, nullptr);
 }
 
 bool Eskf::update_scalar_held(const EskfVector& h, real residual, real noise_var, EskfVector* held) {
@@ -350,7 +347,7 @@ bool Eskf::update_scalar_held(const EskfVector& h, real residual, real noise_var
 }
 
 bool Eskf::update_state_held(int index, real residual, real noise_var, EskfVector* held) {
-  EskfVector Ph;
+  EskfVector Ph;  // P h^T: the column at index
   column(index, &Ph);
   return update_scalar_with(Ph, Ph.a[index][0] + noise_var, residual, held);
 }

@@ -18,7 +18,7 @@ void RollingPivot::add(const Vec3& w_w, const Vec3& accel_w, real dt_s, bool fir
   const Vec3 prev = prev_w_w_;
   prev_w_w_ = w_w;
   if (first_of_stance || !(dt_s > 0)) return;
-  if (w_w.squared_norm() < settings_.min_rate_rad_s * settings_.min_rate_rad_s) return;
+  if (!takes_accel(w_w)) return;
   const Vec3 alpha_w = (w_w - prev) / dt_s;
   const Mat3 ws = Mat3::skew(w_w);
   const Mat3 m = Mat3::skew(alpha_w) + ws * ws;

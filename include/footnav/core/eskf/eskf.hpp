@@ -117,7 +117,8 @@ class Eskf {
   /// the nominal state stays as it is until inject_held(held), so that several updates take one
   /// injection. A later update's residual is taken at the state the injection will give (for
   /// position and velocity x + held, what the injection adds); its P is the updated one.
-  /// Returns false (nothing added) where update_scalar and update_state do.
+  /// Returns false (nothing added) where update_scalar and update_state do; held nullptr is
+  /// update_scalar / update_state (the correction injected at once).
   bool update_scalar_held(const EskfVector& h, real residual, real noise_var, EskfVector* held);
   bool update_state_held(int index, real residual, real noise_var, EskfVector* held);
   /// Injects the corrections the held updates summed (and completes P after them).
