@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "footnav/eval/gait_event_truth.hpp"
@@ -14,17 +15,54 @@ double horizontal_distance_m(const core::Vec3& a, const core::Vec3& b) {
   return std::hypot(double(b.x - a.x), double(b.y - a.y));
 }
 
-}  // namespace
+/// The positions with every run held longer than max_repeats (the capture over a gap) missing.
+std::vector<core::Vec3> without_held_runs(const Trajectory& foot, std::size_t n, int max_repeats) {
+  constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<core::Vec3> p(foot.p_w.begin(), foot.p_w.begin() + std::ptrdiff_t(n));
+  std::size_t from = 0;
+  for (std::size_t k = 1; k <= n; ++k) {
+    const core::Vec3 &a = foot.p_w[k < n ? k : from], &b = foot.p_w[from];
+    if (k < n && a.x == b.x && a.y == b.y && a.z == b.z) continue;
+    if (k - from > std::size_t(max_repeats) + 1)
+      for (std::size_t j = from; j < k; ++j) p[j] = {kNan, kNan, kNan};
+    from = k;
+  }
+  return p;
+}
 
-std::vector<std::pair<double, double>> mocap_stances(const Trajectory& foot, const MocapStanceSettings& settings) {
+/// The samples' positions with held runs missing, and the stretches [first, last] missing time
+/// of at least min_still_s: long enough to hide a stance.
+struct CapturedPositions {
+  std::vector<core::Vec3> p_w;
+  std::vector<std::pair<double, double>> gaps_s;
+};
+
+CapturedPositions captured_positions(const Trajectory& foot, std::size_t n, const MocapStanceSettings& settings) {
+  CapturedPositions c{without_held_runs(foot, n, settings.max_repeats), {}};
+  const double period_s = median_period_s(foot.t_s, [](double t) { return t; });
+  for (std::size_t k = 0; k < n;) {
+    if (c.p_w[k].is_finite()) {
+      ++k;
+      continue;
+    }
+    std::size_t end = k;
+    while (end < n && !c.p_w[end].is_finite()) ++end;
+    if (foot.t_s[end - 1] - foot.t_s[k] + period_s >= settings.min_still_s) c.gaps_s.emplace_back(foot.t_s[k], foot.t_s[end - 1]);
+    k = end;
+  }
+  return c;
+}
+
+std::vector<std::pair<double, double>> stances_of(const Trajectory& foot, const std::vector<core::Vec3>& p_w,
+                                                  const MocapStanceSettings& settings) {
   std::vector<std::pair<double, double>> runs;
-  const std::size_t n = std::min(foot.t_s.size(), foot.p_w.size());
+  const std::size_t n = p_w.size();
   const double period_s = median_period_s(foot.t_s, [](double t) { return t; });
   if (n < 3 || !(period_s > 0)) return runs;
   const std::size_t h = std::max<std::size_t>(1, std::size_t(std::lround(settings.window_s / 2 / period_s)));
   for (std::size_t k = h; k + h < n; ++k) {
-    const core::Vec3& a = foot.p_w[k - h];
-    const core::Vec3& b = foot.p_w[k + h];
+    const core::Vec3& a = p_w[k - h];
+    const core::Vec3& b = p_w[k + h];
     const double span_s = foot.t_s[k + h] - foot.t_s[k - h];
     const bool still = a.is_finite() && b.is_finite() && span_s > 0 &&
                        double((b - a).norm()) / span_s < settings.max_speed_mps;
@@ -40,13 +78,28 @@ std::vector<std::pair<double, double>> mocap_stances(const Trajectory& foot, con
   return runs;
 }
 
+}  // namespace
+
+std::vector<std::pair<double, double>> mocap_stances(const Trajectory& foot, const MocapStanceSettings& settings) {
+  const std::size_t n = std::min(foot.t_s.size(), foot.p_w.size());
+  return stances_of(foot, without_held_runs(foot, n, settings.max_repeats), settings);
+}
+
 std::vector<StrideLength> strides_between_stances(const Trajectory& foot, const MocapStanceSettings& settings) {
+  const std::size_t n = std::min(foot.t_s.size(), foot.p_w.size());
+  const CapturedPositions captured = captured_positions(foot, n, settings);
+  const std::vector<std::pair<double, double>> stances = stances_of(foot, captured.p_w, settings);
   std::vector<double> mid_s;
-  for (const auto& [from, to] : mocap_stances(foot, settings)) mid_s.push_back((from + to) / 2);
+  for (const auto& [from, to] : stances) mid_s.push_back((from + to) / 2);
   const std::vector<core::Vec3> p = interpolate_at(foot, mid_s);
   std::vector<StrideLength> out;
   for (std::size_t k = 1; k < mid_s.size(); ++k) {
-    out.push_back({mid_s[k - 1], mid_s[k], horizontal_distance_m(p[k - 1], p[k])});
+    // A gap in the swing may hide a stance: that stride is not known.
+    const double swing_from_s = stances[k - 1].second, swing_to_s = stances[k].first;
+    const bool hidden = std::any_of(captured.gaps_s.begin(), captured.gaps_s.end(), [&](const auto& g) {
+      return g.first < swing_to_s && g.second > swing_from_s;
+    });
+    if (!hidden) out.push_back({mid_s[k - 1], mid_s[k], horizontal_distance_m(p[k - 1], p[k])});
   }
   return out;
 }

@@ -13,7 +13,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 /// A captured foot at 100 Hz: `strides` swings of `length_m` along a diagonal, each 0.5 s
-/// (smooth start and stop, 0.1 m lift), between stances of 0.6 s.
+/// (smooth start and stop, 0.1 m lift), between stances of 0.6 s. Like a real marker it is
+/// never exactly still: a micrometre of noise on the height.
 Trajectory captured_walk(int strides, double length_m) {
   constexpr double rate_hz = 100, stance_s = 0.6, swing_s = 0.5;
   const double cycle_s = stance_s + swing_s;
@@ -30,7 +31,8 @@ Trajectory captured_walk(int strides, double length_m) {
       lift = 0.1 * std::sin(kPi * u);
     }
     t.t_s.push_back(10.0 + s);
-    t.p_w.push_back({along * 0.6, along * 0.8, 0.05 + lift});
+    const double noise_m = 1e-6 * std::sin(12.9898 * i);
+    t.p_w.push_back({along * 0.6, along * 0.8, 0.05 + lift + noise_m});
   }
   return t;
 }
@@ -80,6 +82,39 @@ TEST(MocapStances, ShortGapInAStanceAndAPauseInASwing) {
   }
   for (std::size_t i = 0; i < paused.size(); ++i) paused.t_s[i] = 10.0 + 0.01 * double(i);
   EXPECT_EQ(mocap_stances(paused).size(), 3u);
+}
+
+TEST(MocapStances, AHeldCaptureIsAGapNotAStance) {
+  // Mid-swing of the second stride the capture holds one position for 0.15 s, then jumps on to
+  // the foot: a held run, not a still foot (a marker always shows some noise).
+  Trajectory foot = captured_walk(4, 1.4);
+  ASSERT_EQ(mocap_stances(foot).size(), 5u);
+  std::size_t held_from = 0;
+  for (std::size_t i = 0; i < foot.size(); ++i) {
+    const double t = foot.t_s[i];
+    if (t < 12.05 - 1e-9 || t > 12.20 + 1e-9) continue;
+    if (held_from == 0) held_from = i;
+    foot.p_w[i] = foot.p_w[held_from];
+  }
+  EXPECT_EQ(mocap_stances(foot).size(), 5u);  // held, it would be a sixth stance
+  // The swing with the gap may hide a stance: its stride is left out, the others kept.
+  const std::vector<StrideLength> s = strides_between_stances(foot);
+  ASSERT_EQ(s.size(), 3u);
+  for (const StrideLength& k : s) {
+    EXPECT_NEAR(k.length_m, 1.4, 1e-9);
+    EXPECT_FALSE(k.t_start_s < 12.1 && k.t_end_s > 12.1) << k.t_start_s;
+  }
+  // A capture upsampled to twice its rate repeats each position once: no gap.
+  Trajectory upsampled;
+  const Trajectory walk = captured_walk(4, 1.4);
+  for (std::size_t i = 0; i < walk.size(); ++i) {
+    for (int j = 0; j < 2; ++j) {
+      upsampled.t_s.push_back(walk.t_s[i] + 0.005 * j);
+      upsampled.p_w.push_back(walk.p_w[i]);
+    }
+  }
+  EXPECT_EQ(mocap_stances(upsampled).size(), 5u);
+  EXPECT_EQ(strides_between_stances(upsampled).size(), 4u);
 }
 
 TEST(InitialContacts, OnlyTouchingStridesPair) {

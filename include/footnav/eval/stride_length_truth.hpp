@@ -23,6 +23,10 @@ struct MocapStanceSettings {
   double max_speed_mps = 0.2; ///< m/s, 3D speed below which the foot is still
   double max_gap_s = 0.1;     ///< s, still runs closer than this are one stance (shorter than any swing)
   double min_still_s = 0.05;  ///< s, shorter stances are dropped (a slow instant of a swing)
+  /// A position repeated exactly on more samples after it than this is no foot standing (a
+  /// marker always shows some noise) but the capture holding its last value over a gap: that
+  /// run counts as missing. 1 lets through the pairs of a capture upsampled to twice its rate.
+  int max_repeats = 1;
 };
 
 /// The stances of a captured foot: [first, last] still time of each, in time order.
