@@ -35,6 +35,10 @@ void visit_detector(const std::string& prefix, core::ZeroVelocityDetectorSetting
   v(prefix + "min_stance_s", d.min_stance_s);
   v(prefix + "min_swing_s", d.min_swing_s);
   v(prefix + "min_swing_peak_rate_rad_s", d.min_swing_peak_rate_rad_s);
+  v(prefix + "rhythm_gain", d.rhythm_gain);
+  v(prefix + "rhythm_from", d.rhythm_from);
+  v(prefix + "rhythm_to", d.rhythm_to);
+  v(prefix + "rhythm_min_s", d.rhythm_min_s);
 }
 
 /// The sample gate's fields, by their own names (shared by every method).

@@ -51,6 +51,9 @@ void ZeroVelocityDetector::reset() {
   for (real& f : features_) f = 0;
   candidate_s_ = swing_s_ = 0;
   swing_peak_rate_sq_ = 0;
+  for (real& r : recent_swing_s_) r = 0;
+  rhythm_stance_ = false;
+  rhythm_band_s_ = 0;
   shoe_ref_ = shoe_sum_d_ = Vec3{};
   shoe_sum_dd_ = shoe_sum_ww_ = 0;
   shoe_n_ = shoe_since_resum_ = 0;
@@ -199,7 +202,20 @@ real ZeroVelocityDetector::learned_statistic(const Vec3* a, const Vec3* w, int n
   return std::exp(-z);
 }
 
-bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) {
+real ZeroVelocityDetector::expected_swing_s() const {
+  real a = recent_swing_s_[0], b = recent_swing_s_[1], c = recent_swing_s_[2];
+  if (b <= 0) return 0;  // fewer than two steps yet
+  if (a <= 0) a = b;     // two: the same rule as three with the older twice
+  if (a > b) { const real t = a; a = b; b = t; }
+  if (b > c) { const real t = b; b = c; c = t; }
+  if (a > b) { const real t = a; a = b; b = t; }
+  // The median, when another swing is within a fifth of it: a steady rhythm, which one swing
+  // that held a missed stance does not move.
+  const real tol = real(0.2) * b;
+  return (b - a <= tol || c - b <= tol) ? b : real(0);
+}
+
+bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s, bool expect) {
   const ZeroVelocityDetectorSettings& s = settings_;
   accel_[head_] = accel_b;
   gyro_[head_] = gyro_b;
@@ -235,7 +251,19 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
     ln_thr = ln_thr < lo ? lo : (ln_thr > hi ? hi : ln_thr);
   }
   // The exponentials change only when the floor or the peak does: cached.
-  const real thr = exp_threshold_(ln_thr);
+  real thr = exp_threshold_(ln_thr);
+  // The gait's rhythm: a stance is due one swing's time after the last one.
+  // A rhythm's stance that the threshold takes too is an ordinary one from there on.
+  if (rhythm_stance_ && T < thr) rhythm_stance_ = false;
+  bool rhythm = rhythm_stance_;
+  if (!stance_ && s.rhythm_gain > 1 && expect) {
+    const real e = expected_swing_s();
+    const bool due = e > 0 && swing_s_ >= s.rhythm_from * e && swing_s_ <= s.rhythm_to * e;
+    rhythm_band_s_ = due && T < thr * s.rhythm_gain ? rhythm_band_s_ + dt_s : real(0);
+    // Only a plateau that has lasted: a stance the threshold takes anyway starts as it would.
+    rhythm = rhythm_band_s_ >= s.rhythm_min_s;
+  }
+  if (rhythm) thr *= s.rhythm_gain;
   const bool raw = T < (stance_ ? thr * s.hysteresis_ratio : thr);
 
   diag_.statistic = T;
@@ -255,6 +283,7 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   if (stance_) {
     if (!raw) {  // motion: the swing starts at once (no ZUPT on a moving foot)
       stance_ = false;
+      rhythm_stance_ = false;
       seen_swing_ = true;
       swing_s_ = dt_s;
       candidate_s_ = 0;
@@ -270,6 +299,12 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
       diag_.swing_peak_rate_rad_s = std::sqrt(swing_peak_rate_sq_);
       diag_.in_place_swing = diag_.swing_peak_rate_rad_s < s.min_swing_peak_rate_rad_s;
       candidate_s_ = 0;
+      rhythm_stance_ = rhythm;
+      if (!diag_.short_swing && !diag_.in_place_swing) {
+        recent_swing_s_[0] = recent_swing_s_[1];
+        recent_swing_s_[1] = recent_swing_s_[2];
+        recent_swing_s_[2] = diag_.last_swing_s;
+      }
     }
   }
   return stance_;

@@ -64,6 +64,10 @@ struct ZeroVelocityDetectorSettings {
   real min_stance_s = real(0.01);        ///< s the raw decision must hold before a stance begins
   real min_swing_s = real(0.3);          ///< s: shorter swings are flagged short (no step)
   real min_swing_peak_rate_rad_s = real(2.0);  ///< rad/s: a swing never this fast is in place (0: none; docs/eskf.md)
+  real rhythm_gain = real(1);            ///< threshold x this where the gait's rhythm expects the next stance (1: off)
+  real rhythm_from = real(0.8);          ///< ... from this fraction of the recent swings' duration
+  real rhythm_to = real(1.3);            ///< ... to this one
+  real rhythm_min_s = real(0.03);        ///< s under that threshold before such a stance begins (a stance's plateau, not a swing's turning point)
   StanceModel model = kStanceModelParams;  ///< the learned statistic's weights
 };
 
@@ -88,7 +92,8 @@ class ZeroVelocityDetector {
 
   void reset();
   /// One sample (body frame, SI units) and its interval. Returns true in stance.
-  bool update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s);
+  /// expect: the caller's own evidence allows the rhythm's stance (the filter's speed).
+  bool update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s, bool expect = true);
 
   bool stance() const { return stance_; }
   const ZeroVelocityDiagnostics& diagnostics() const { return diag_; }
@@ -119,6 +124,10 @@ class ZeroVelocityDetector {
   real candidate_s_ = 0;  ///< s the raw decision has said stance during a swing
   real swing_s_ = 0;      ///< s of the current swing
   real swing_peak_rate_sq_ = 0;  ///< (rad/s)^2: largest |gyro|^2 of the current swing
+  real recent_swing_s_[3] = {};  ///< s: the last three steps' swings (0: none yet)
+  bool rhythm_stance_ = false;   ///< the stance began in the rhythm's window
+  real rhythm_band_s_ = 0;       ///< s the swing's T has stayed under the rhythm's threshold
+  real expected_swing_s() const;
   real ln_threshold_ = 0, ln_threshold_min_ = 0, ln_threshold_max_ = 0, ln_peak_ratio_ = 0;
   /// exp(x), recomputed only when x changes.
   class ExpCache {
