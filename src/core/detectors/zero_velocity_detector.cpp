@@ -252,8 +252,9 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   }
   // The exponentials change only when the floor or the peak does: cached.
   real thr = exp_threshold_(ln_thr);
-  // The gait's rhythm: a stance is due one swing's time after the last one.
-  // A rhythm's stance that the threshold takes too is an ordinary one from there on.
+  // The gait's rhythm (Wahlstrom, Skog et al. 2019: a stance grows likelier with the time since
+  // the last): where a steady rhythm expects it, a stance may read up to rhythm_gain x thr. Such
+  // a stance that the threshold takes too is an ordinary one from there on.
   if (rhythm_stance_ && T < thr) rhythm_stance_ = false;
   bool rhythm = rhythm_stance_;
   if (!stance_ && s.rhythm_gain > 1 && expect) {

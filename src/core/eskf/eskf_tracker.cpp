@@ -264,7 +264,7 @@ TrackerOutput EskfTracker::push_stance(const ImuSample& in, const bool* given_st
   const real dt = g.first ? settings_.reference_dt_s : g.dt_s;  // the first sample only feeds the detector
 
   // The rhythm's stance only where the filter's velocity could be a foot rolling on its contact:
-  // |v| within the sensor's speed about it at the fastest lever arm, plus two sigma.
+  // |v| within the sensor's speed about it at the longest lever arm and two sigma (in quadrature).
   bool rolling_speed = true;
   if (diag_.common.initialised && settings_.detector.rhythm_gain > 1) {
     const EskfMatrix& P = filter_.covariance();

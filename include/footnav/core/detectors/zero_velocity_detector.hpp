@@ -30,6 +30,11 @@
 // reported as such (Diagnostics::short_swing) so that trackers do not count it as a step, and a
 // swing whose angular rate stays below min_swing_peak_rate_rad_s as in place (the foot moved
 // where it stands: trackers hold it there).
+// The gait's rhythm (rhythm_gain > 1, off by default): from rhythm_from to rhythm_to times the
+// expected swing (the median of the last three, when the rhythm is steady), a plateau of T under
+// rhythm_gain x thr for rhythm_min_s is a stance too: a run's short stance on a rolling foot,
+// which SHOE reads above the threshold (docs/eskf.md, "The gait's rhythm"). The caller may
+// veto it (update's `expect`: the ESKF's velocity).
 #pragma once
 
 #include <cstdint>
