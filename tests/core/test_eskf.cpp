@@ -196,14 +196,14 @@ TEST(ZeroVelocityDetector, CountsEveryStepOfTheSimulatedWalkAtEveryRate) {
   }
 }
 
-/// A run at 200 Hz for the rhythm's tests: standing 1 s, then swings of 0.5 s (pitch rate up to
-/// 8 rad/s) between still stances of 0.15 s; the `rolling`-th stance (0-based) is a rolling one
-/// instead (1 rad/s about the pitch axis, specific force still g: SHOE about 400, several
-/// times the threshold the swings set), starting `rolling_at_s` into its swing's time.
+/// A run at 200 Hz for the rhythm's tests: standing 1 s, then swings of `swing_s` (pitch rate up
+/// to 8 rad/s) between still stances of `stance_s`; the `rolling`-th stance (0-based) is a
+/// rolling one instead (1 rad/s about the pitch axis, specific force still g: SHOE about 400,
+/// several times the threshold the swings set), starting `rolling_at_s` into its swing's time.
 struct RunSignal {
   std::vector<Vec3> accel_b, gyro_b;
 };
-RunSignal run_signal(int strides, int rolling, double rolling_at_s) {
+RunSignal run_signal(int strides, int rolling, double rolling_at_s, double swing_s = 0.5, double stance_s = 0.15) {
   RunSignal r;
   const double dt = 0.005;
   auto add = [&](double seconds, auto&& f) {
@@ -227,13 +227,13 @@ RunSignal run_signal(int strides, int rolling, double rolling_at_s) {
   add(1.0, still);
   for (int k = 0; k < strides; ++k) {
     if (k != rolling) {
-      add(0.5, swing);
-      add(0.15, still);
+      add(swing_s, swing);
+      add(stance_s, still);
     } else {
       add(rolling_at_s, swing);
       add(0.12, roll);
-      add(std::max(0.0, 0.5 - rolling_at_s), swing);
-      if (rolling_at_s < 0.5) add(0.15, still);
+      add(std::max(0.0, swing_s - rolling_at_s), swing);
+      if (rolling_at_s < swing_s) add(stance_s, still);
     }
   }
   add(0.5, still);
@@ -256,7 +256,7 @@ int stances_of(const RunSignal& r, real rhythm_gain) {
 
 // The rhythm's stance (Wahlstrom, Skog et al. 2019: the prior of a stance grows with the time
 // since the last one): a rolling stance that SHOE reads several times the threshold is found
-// where the steady rhythm expects it, and only there.
+// where a run's steady rhythm expects it, and only there.
 TEST(ZeroVelocityDetector, TheRhythmFindsARollingStanceWhereItIsDue) {
   // Due: one swing's time after the last stance.
   const RunSignal due = run_signal(8, 5, 0.5);
@@ -270,50 +270,11 @@ TEST(ZeroVelocityDetector, TheRhythmFindsARollingStanceWhereItIsDue) {
   // Before any rhythm (the first stride) the threshold alone decides.
   const RunSignal first = run_signal(8, 0, 0.5);
   EXPECT_EQ(stances_of(first, 4), stances_of(first, 1));
-}
-
-// The tracker lets the rhythm take a stance only where the filter's velocity could be a foot
-// rolling on its contact: a foot gliding at 1.5 m/s with the signal of a rolling stance (a slow
-// swing's turning point), where a stance is due, stays a swing.
-TEST(EskfTracker, TheRhythmsStanceNeedsTheFilterToBeNearlyStill) {
-  RunSignal r = run_signal(5, -1, 0);
-  r.accel_b.resize(r.accel_b.size() - 100);  // the last stance's standing
-  r.gyro_b.resize(r.gyro_b.size() - 100);
-  // ax along the foot; a 20 Hz shake across it keeps SHOE well above the threshold (a swing).
-  auto add = [&](double seconds, real ax, real wy, real shake) {
-    for (int k = 0; k < int(std::lround(seconds / 0.005)); ++k) {
-      const real noise = (r.accel_b.size() % 2) ? real(0.01) : real(-0.01);
-      const real across = shake * real(std::sin(2 * kPi * 20 * 0.005 * k));
-      r.accel_b.push_back({ax + noise, across, kStandardGravity_mps2});
-      r.gyro_b.push_back({0, wy + noise * real(0.1), 0});
-    }
-  };
-  add(0.4, real(3.75), 0, real(15));  // on to 1.5 m/s
-  const std::size_t glide_from = r.accel_b.size();
-  add(0.12, 0, real(1), 0);            // gliding: 1 rad/s, specific force g, as a rolling stance reads
-  const std::size_t glide_to = r.accel_b.size();
-  add(0.4, real(-3.75), 0, real(15));  // and back to rest
-  add(0.5, 0, 0, 0);                   // standing
-  EskfTrackerSettings settings;
-  settings.detector.rhythm_gain = 4;
-  EskfTracker tracker(settings);
-  ZeroVelocityDetector detector(settings.detector);  // the same detector without the filter's say
-  int tracker_stance = 0, detector_stance = 0;
-  for (std::size_t i = 0; i < r.accel_b.size(); ++i) {
-    ImuSample s;
-    s.t_s = 0.005 * double(i);
-    s.accel_b = r.accel_b[i];
-    s.gyro_b = r.gyro_b[i];
-    const TrackerOutput out = tracker.push(s);
-    const bool d = detector.update(s.accel_b, s.gyro_b, real(0.005));
-    if (i >= glide_from && i < glide_to) {
-      tracker_stance += out.pose.stance;
-      detector_stance += d;
-    }
-  }
-  std::printf("glide: %d samples in stance by the detector alone, %d by the tracker\n", detector_stance, tracker_stance);
-  EXPECT_GT(detector_stance, 5);
-  EXPECT_EQ(tracker_stance, 0);
+  // A walk's cadence (strides of 1.0 s, 60 steps a minute per foot) is no run: the same rolling
+  // stance where it is due stays a swing.
+  const RunSignal walk = run_signal(8, 5, 0.7, 0.7, 0.3);
+  EXPECT_EQ(stances_of(walk, 1), 7);
+  EXPECT_EQ(stances_of(walk, 4), 7);
 }
 
 // The detector keeps SHOE as running sums over its window (taken again in full every

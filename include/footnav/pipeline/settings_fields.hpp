@@ -39,6 +39,7 @@ void visit_detector(const std::string& prefix, core::ZeroVelocityDetectorSetting
   v(prefix + "rhythm_from", d.rhythm_from);
   v(prefix + "rhythm_to", d.rhythm_to);
   v(prefix + "rhythm_min_s", d.rhythm_min_s);
+  v(prefix + "rhythm_max_stride_s", d.rhythm_max_stride_s);
 }
 
 /// The sample gate's fields, by their own names (shared by every method).

@@ -52,6 +52,8 @@ void ZeroVelocityDetector::reset() {
   candidate_s_ = swing_s_ = 0;
   swing_peak_rate_sq_ = 0;
   for (real& r : recent_swing_s_) r = 0;
+  for (real& r : recent_stride_s_) r = 0;
+  stance_s_ = last_stance_s_ = 0;
   rhythm_stance_ = false;
   rhythm_band_s_ = 0;
   shoe_ref_ = shoe_sum_d_ = Vec3{};
@@ -202,20 +204,31 @@ real ZeroVelocityDetector::learned_statistic(const Vec3* a, const Vec3* w, int n
   return std::exp(-z);
 }
 
-real ZeroVelocityDetector::expected_swing_s() const {
-  real a = recent_swing_s_[0], b = recent_swing_s_[1], c = recent_swing_s_[2];
-  if (b <= 0) return 0;  // fewer than two steps yet
-  if (a <= 0) a = b;     // two: the same rule as three with the older twice
+namespace {
+
+/// The median of the last three values (two at the start: the older one counts twice), when
+/// another lies within a fifth of it: a steady rhythm, which one swing that held a missed stance
+/// does not move. 0 without one.
+real steady_median(const real* last3) {
+  real a = last3[0], b = last3[1], c = last3[2];
+  if (b <= 0) return 0;
+  if (a <= 0) a = b;
   if (a > b) { const real t = a; a = b; b = t; }
   if (b > c) { const real t = b; b = c; c = t; }
   if (a > b) { const real t = a; a = b; b = t; }
-  // The median, when another swing is within a fifth of it: a steady rhythm, which one swing
-  // that held a missed stance does not move.
   const real tol = real(0.2) * b;
   return (b - a <= tol || c - b <= tol) ? b : real(0);
 }
 
-bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s, bool expect) {
+void push_last3(real* last3, real value) {
+  last3[0] = last3[1];
+  last3[1] = last3[2];
+  last3[2] = value;
+}
+
+}  // namespace
+
+bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s) {
   const ZeroVelocityDetectorSettings& s = settings_;
   accel_[head_] = accel_b;
   gyro_[head_] = gyro_b;
@@ -257,9 +270,13 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   // a stance that the threshold takes too is an ordinary one from there on.
   if (rhythm_stance_ && T < thr) rhythm_stance_ = false;
   bool rhythm = rhythm_stance_;
-  if (!stance_ && s.rhythm_gain > 1 && expect) {
-    const real e = expected_swing_s();
-    const bool due = e > 0 && swing_s_ >= s.rhythm_from * e && swing_s_ <= s.rhythm_to * e;
+  if (!stance_ && s.rhythm_gain > 1) {
+    const real e = steady_median(recent_swing_s_);
+    // A run's cadence: the longer of the last two strides.
+    const real a = recent_stride_s_[0], b = recent_stride_s_[1];
+    const real stride = a > b ? a : b;
+    const bool due = e > 0 && stride > 0 && stride < s.rhythm_max_stride_s && swing_s_ >= s.rhythm_from * e &&
+                     swing_s_ <= s.rhythm_to * e;
     rhythm_band_s_ = due && T < thr * s.rhythm_gain ? rhythm_band_s_ + dt_s : real(0);
     // Only a plateau that has lasted: a stance the threshold takes anyway starts as it would.
     rhythm = rhythm_band_s_ >= s.rhythm_min_s;
@@ -282,9 +299,11 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
     swing_peak_rate_sq_ = rate_sq > swing_peak_rate_sq_ ? rate_sq : swing_peak_rate_sq_;
   }
   if (stance_) {
+    stance_s_ += dt_s;
     if (!raw) {  // motion: the swing starts at once (no ZUPT on a moving foot)
       stance_ = false;
       rhythm_stance_ = false;
+      last_stance_s_ = stance_s_;
       seen_swing_ = true;
       swing_s_ = dt_s;
       candidate_s_ = 0;
@@ -299,12 +318,16 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
       diag_.short_swing = diag_.last_swing_s < s.min_swing_s;
       diag_.swing_peak_rate_rad_s = std::sqrt(swing_peak_rate_sq_);
       diag_.in_place_swing = diag_.swing_peak_rate_rad_s < s.min_swing_peak_rate_rad_s;
+      stance_s_ = candidate_s_;
       candidate_s_ = 0;
       rhythm_stance_ = rhythm;
       if (!diag_.short_swing && !diag_.in_place_swing) {
-        recent_swing_s_[0] = recent_swing_s_[1];
-        recent_swing_s_[1] = recent_swing_s_[2];
-        recent_swing_s_[2] = diag_.last_swing_s;
+        push_last3(recent_swing_s_, diag_.last_swing_s);
+        // A stride of a gait: a standing before the swing is no part of its cadence.
+        if (last_stance_s_ <= diag_.last_swing_s) {
+          recent_stride_s_[0] = recent_stride_s_[1];
+          recent_stride_s_[1] = last_stance_s_ + diag_.last_swing_s;
+        }
       }
     }
   }

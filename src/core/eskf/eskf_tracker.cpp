@@ -263,16 +263,7 @@ TrackerOutput EskfTracker::push_stance(const ImuSample& in, const bool* given_st
   }
   const real dt = g.first ? settings_.reference_dt_s : g.dt_s;  // the first sample only feeds the detector
 
-  // The rhythm's stance only where the filter's velocity could be a foot rolling on its contact:
-  // |v| within the sensor's speed about it at the longest lever arm and two sigma (in quadrature).
-  bool rolling_speed = true;
-  if (diag_.common.initialised && settings_.detector.rhythm_gain > 1) {
-    const EskfMatrix& P = filter_.covariance();
-    const real var_v = (P.a[kEskfV][kEskfV] + P.a[kEskfV + 1][kEskfV + 1] + P.a[kEskfV + 2][kEskfV + 2]) / 3;
-    const real roll_mps = (s.gyro_b - filter_.gyro_bias_b()).norm() * settings_.pivot.max_height_m;
-    rolling_speed = filter_.v_w().squared_norm() < roll_mps * roll_mps + 4 * var_v;
-  }
-  const bool detected = detector_.update(s.accel_b, s.gyro_b, dt, rolling_speed);
+  const bool detected = detector_.update(s.accel_b, s.gyro_b, dt);
   const bool stance = given_stance != nullptr ? *given_stance : detected;
   const ZeroVelocityDiagnostics& zd = detector_.diagnostics();
   diag_.detector = zd;

@@ -32,9 +32,9 @@
 // where it stands: trackers hold it there).
 // The gait's rhythm (rhythm_gain > 1, off by default): from rhythm_from to rhythm_to times the
 // expected swing (the median of the last three, when the rhythm is steady), a plateau of T under
-// rhythm_gain x thr for rhythm_min_s is a stance too: a run's short stance on a rolling foot,
-// which SHOE reads above the threshold (docs/eskf.md, "The gait's rhythm"). The caller may
-// veto it (update's `expect`: the ESKF's velocity).
+// rhythm_gain x thr for rhythm_min_s is a stance too, in a run's cadence (strides shorter than
+// rhythm_max_stride_s): a run's short stance on a rolling foot, which SHOE reads above the
+// threshold (docs/eskf.md, "The gait's rhythm").
 #pragma once
 
 #include <cstdint>
@@ -73,6 +73,7 @@ struct ZeroVelocityDetectorSettings {
   real rhythm_from = real(0.8);          ///< ... from this fraction of the recent swings' duration
   real rhythm_to = real(1.3);            ///< ... to this one
   real rhythm_min_s = real(0.03);        ///< s under that threshold before such a stance begins (a stance's plateau, not a swing's turning point)
+  real rhythm_max_stride_s = real(0.86); ///< s: only in a run's cadence, strides shorter than this (over 140 steps/min)
   StanceModel model = kStanceModelParams;  ///< the learned statistic's weights
 };
 
@@ -97,8 +98,7 @@ class ZeroVelocityDetector {
 
   void reset();
   /// One sample (body frame, SI units) and its interval. Returns true in stance.
-  /// expect: the caller's own evidence allows the rhythm's stance (the filter's speed).
-  bool update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s, bool expect = true);
+  bool update(const Vec3& accel_b, const Vec3& gyro_b, real dt_s);
 
   bool stance() const { return stance_; }
   const ZeroVelocityDiagnostics& diagnostics() const { return diag_; }
@@ -129,10 +129,11 @@ class ZeroVelocityDetector {
   real candidate_s_ = 0;  ///< s the raw decision has said stance during a swing
   real swing_s_ = 0;      ///< s of the current swing
   real swing_peak_rate_sq_ = 0;  ///< (rad/s)^2: largest |gyro|^2 of the current swing
-  real recent_swing_s_[3] = {};  ///< s: the last three steps' swings (0: none yet)
-  bool rhythm_stance_ = false;   ///< the stance began in the rhythm's window
-  real rhythm_band_s_ = 0;       ///< s the swing's T has stayed under the rhythm's threshold
-  real expected_swing_s() const;
+  real recent_swing_s_[3] = {};   ///< s: the last three steps' swings (0: none yet)
+  real recent_stride_s_[2] = {};  ///< s: the last two strides of a gait (a stance no longer than the swing after it, and that swing)
+  real stance_s_ = 0, last_stance_s_ = 0;  ///< s: of the current stance, of the last one
+  bool rhythm_stance_ = false;    ///< the stance began in the rhythm's window
+  real rhythm_band_s_ = 0;        ///< s the swing's T has stayed under the rhythm's threshold
   real ln_threshold_ = 0, ln_threshold_min_ = 0, ln_threshold_max_ = 0, ln_peak_ratio_ = 0;
   /// exp(x), recomputed only when x changes.
   class ExpCache {
