@@ -272,13 +272,13 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   bool rhythm = rhythm_stance_;
   if (!stance_ && s.rhythm_gain > 1) {
     const real e = steady_median(recent_swing_s_);
-    // A run's cadence: the longer of the last two strides.
+    // A run's cadence: the longer of the last two strides (the one, at a gait's start).
     const real a = recent_stride_s_[0], b = recent_stride_s_[1];
     const real stride = a > b ? a : b;
     const bool due = e > 0 && stride > 0 && stride < s.rhythm_max_stride_s && swing_s_ >= s.rhythm_from * e &&
                      swing_s_ <= s.rhythm_to * e;
     rhythm_band_s_ = due && T < thr * s.rhythm_gain ? rhythm_band_s_ + dt_s : real(0);
-    // Only a plateau that has lasted: a stance the threshold takes anyway starts as it would.
+    // Only a plateau that has lasted, not a swing's turning point.
     rhythm = rhythm_band_s_ >= s.rhythm_min_s;
   }
   if (rhythm) thr *= s.rhythm_gain;
