@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "footnav/core/math/conventions.hpp"
 #include "footnav/core/eskf/eskf.hpp"
@@ -270,7 +271,7 @@ TEST(ZeroVelocityDetector, TheRhythmFindsARollingStanceWhereItIsDue) {
   // Before any rhythm (the first stride) the threshold alone decides.
   const RunSignal first = run_signal(8, 0, 0.5);
   EXPECT_EQ(stances_of(first, 4), stances_of(first, 1));
-  // A walk's cadence (strides of 1.0 s, 60 steps a minute per foot) is no run: the same rolling
+  // A walk's cadence (strides of 1.0 s, 120 steps a minute) is no run: the same rolling
   // stance where it is due stays a swing.
   const RunSignal walk = run_signal(8, 5, 0.7, 0.7, 0.3);
   EXPECT_EQ(stances_of(walk, 1), 7);
