@@ -65,9 +65,17 @@ io::Status write_strides_csv(const std::string& path, const std::vector<sim::Tru
   return w.commit();
 }
 
+// rad/s: the gyro's range a footnav-csv states, when --gyro-fs-dps asked for one (0: none).
+double stated_gyro_range_rad_s(const SimulateArgs& a) {
+  core::mpu6050::GyroRange range;
+  if (a.gyro_fs_dps == 0 || !core::mpu6050::gyro_range_from_dps(a.gyro_fs_dps, &range)) return 0;
+  return double(core::mpu6050::gyro_full_scale_rad_s(range));
+}
+
 // The recording of one simulation, and its truth and strides where asked: 0 or the exit status.
+// A footnav-csv states the gyro's range when one was asked for (stated_gyro_range_rad_s > 0).
 int write_foot(const sim::Simulation& s, const FootFiles& files, const std::string& format,
-               const sim::SensorModelSettings& sensor) {
+               const sim::SensorModelSettings& sensor, double stated_gyro_range_rad_s) {
   if (format == "raw-counts-csv") {
     // The counts at the chips' configured ranges: what the board would have sent.
     io::RawCountsConfig config;
@@ -82,7 +90,8 @@ int write_foot(const sim::Simulation& s, const FootFiles& files, const std::stri
       print_error(st.error().to_string());
       return 1;
     }
-  } else if (auto st = io::write_recording_csv(files.recording, s.samples, s.rate_hz); !st.ok()) {
+  } else if (auto st = io::write_recording_csv(files.recording, s.samples, s.rate_hz, stated_gyro_range_rad_s);
+             !st.ok()) {
     print_error(st.error().to_string());
     return 1;
   }
@@ -128,8 +137,9 @@ int run_pair(const SimulateArgs& a, const sim::ScenarioOptions& options,
     return 2;
   }
   const sim::PairSimulation& p = r.pair;
-  if (int rc = write_foot(p.left, a.left, a.format, sensor); rc != 0) return rc;
-  if (int rc = write_foot(p.right, a.right, a.format, sensor); rc != 0) return rc;
+  const double range_rad_s = stated_gyro_range_rad_s(a);
+  if (int rc = write_foot(p.left, a.left, a.format, sensor, range_rad_s); rc != 0) return rc;
+  if (int rc = write_foot(p.right, a.right, a.format, sensor, range_rad_s); rc != 0) return rc;
   if (!a.quiet) {
     const std::vector<double> sep = sim::truth_separation(p);
     const double max_sep = sep.empty() ? 0 : *std::max_element(sep.begin(), sep.end());
@@ -175,7 +185,8 @@ int run_simulate(const SimulateArgs& a) {
     return 2;
   }
   const sim::Simulation& s = r.simulation;
-  if (int rc = write_foot(s, {a.recording_path, a.truth_path, a.strides_path}, a.format, sensor);
+  const double range_rad_s = stated_gyro_range_rad_s(a);
+  if (int rc = write_foot(s, {a.recording_path, a.truth_path, a.strides_path}, a.format, sensor, range_rad_s);
       rc != 0)
     return rc;
   if (!a.quiet) {
@@ -208,7 +219,8 @@ void add_simulate(CLI::App& app, int* status) {
       ->capture_default_str();
   cmd->add_flag("--ideal", args->ideal, "Error-free sensors: the true specific force, rate, field");
   cmd->add_option("--gyro-fs-dps", args->gyro_fs_dps,
-                  "The gyro's full scale, deg/s (250, 500, 1000, 2000; default 2000): faster rates clip");
+                  "The gyro's full scale, deg/s (250, 500, 1000, 2000; default 2000): faster rates clip, "
+                  "and the recording states it");
   cmd->add_option("--duration", args->duration_s, "Length of stand-still, s")
       ->capture_default_str();
   cmd->add_option("--heading", args->heading_deg,

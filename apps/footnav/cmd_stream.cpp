@@ -193,14 +193,17 @@ int run_stream(const StreamArgs& a) {
   ::sigaction(SIGTERM, &sa, &old_term);
 
   StreamDecoder decoder(format, config);
-  // Made at the first sample: by then the format is known, and with raw counts the gyro's
-  // range (--gyro-fs-dps or the board's metadata) that its clipped readings are found at.
+  // Made at the first sample: by then the format is known, and the gyro's range that its
+  // clipped readings are found at (raw counts: --gyro-fs-dps or the board's metadata;
+  // footnav-csv: its "# gyro_range_rad_s=" metadata).
   std::unique_ptr<pipeline::MethodTracker> tracker;
   auto make_tracker = [&] {
     pipeline::TrackOptions stated = options;
     if (decoder.format() == StreamFormat::raw_counts && (a.gyro_fs_dps != 0 || decoder.raw().gyro_named()))
       pipeline::take_stated_gyro_range(double(core::mpu6050::gyro_full_scale_rad_s(decoder.raw().config().gyro)),
                                        &stated);
+    if (decoder.format() == StreamFormat::footnav_csv && decoder.csv().gyro_range_rad_s() > 0)
+      pipeline::take_stated_gyro_range(decoder.csv().gyro_range_rad_s(), &stated);
     tracker = method->make(stated);
   };
   const std::string source = a.device.empty() ? std::string("standard input") : a.device;

@@ -40,6 +40,7 @@ class StreamDecoder {
   /// What a good line looks like, for the message when none comes.
   std::string expected() const;
   const io::RawCountsParser& raw() const { return raw_; }
+  const io::FootnavCsvLineParser& csv() const { return csv_; }
 
  private:
   StreamFormat format_;

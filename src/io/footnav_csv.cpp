@@ -35,14 +35,15 @@ Result<Recording> read_footnav_csv(const std::string& path, const SampleStream* 
   while (lines.next(line)) {
     const std::string_view t = detail::trim(line.text);
     if (t.empty()) continue;
-    if (t.front() == '#') {
-      // "# key=value" metadata; only the rate is used here.
-      constexpr std::string_view key = "nominal_rate_hz=";
-      const std::string_view body = detail::trim(t.substr(1));
-      double hz;
-      if (body.substr(0, key.size()) == key && detail::parse_double(body.substr(key.size()), hz) &&
-          hz > 0)
-        builder.set_nominal_rate(hz);
+    if (t.front() == '#') {  // "# key=value" metadata before the header
+      FootnavCsvMetadata meta;
+      const char* reason = "";
+      if (!parse_footnav_csv_comment(t, &meta, &reason)) return IoError{path, line.number, 0, reason};
+      if (meta.nominal_rate_hz > 0) builder.set_nominal_rate(meta.nominal_rate_hz);
+      if (meta.gyro_range_rad_s > 0) {
+        builder.set_stated_gyro_range(meta.gyro_range_rad_s);
+        builder.set_range(0, meta.gyro_range_rad_s);
+      }
       continue;
     }
     header_line = line.number;
@@ -83,7 +84,7 @@ Result<Recording> read_footnav_csv(const std::string& path, const SampleStream* 
 }
 
 Status write_recording_csv(const std::string& path, const std::vector<core::ImuSample>& samples,
-                           double nominal_rate_hz) {
+                           double nominal_rate_hz, double gyro_range_rad_s) {
   auto opened = path == "-" ? AtomicFileWriter::standard_output() : AtomicFileWriter::open(path);
   if (!opened) return opened.error();
   AtomicFileWriter& w = opened.value();
@@ -93,6 +94,11 @@ Status write_recording_csv(const std::string& path, const std::vector<core::ImuS
   if (nominal_rate_hz > 0) {
     w.write("# nominal_rate_hz=");
     w.write_double(nominal_rate_hz);
+    w.put('\n');
+  }
+  if (gyro_range_rad_s > 0) {
+    w.write("# gyro_range_rad_s=");
+    w.write_double(gyro_range_rad_s);
     w.put('\n');
   }
   w.write("t_s,accel_x_mps2,accel_y_mps2,accel_z_mps2,gyro_x_radps,gyro_y_radps,gyro_z_radps");

@@ -25,6 +25,22 @@ void for_each_field(std::string_view line, F&& f) {
 
 }  // namespace
 
+bool parse_footnav_csv_comment(std::string_view line, FootnavCsvMetadata* meta, const char** reason) {
+  const std::string_view body = detail::trim(detail::trim(line).substr(1));
+  constexpr std::string_view rate_key = "nominal_rate_hz=", range_key = "gyro_range_rad_s=";
+  double v = 0;
+  if (body.substr(0, rate_key.size()) == rate_key) {
+    if (detail::parse_double(body.substr(rate_key.size()), v) && v > 0) meta->nominal_rate_hz = v;
+  } else if (body.substr(0, range_key.size()) == range_key) {
+    if (!detail::parse_double(detail::trim(body.substr(range_key.size())), v) || !(v > 0) || !std::isfinite(v)) {
+      *reason = "gyro_range_rad_s must be a positive number (rad/s, the gyro's full scale)";
+      return false;
+    }
+    meta->gyro_range_rad_s = v;
+  }
+  return true;
+}
+
 FootnavCsvLineKind FootnavCsvLineParser::parse_header(std::string_view line, const char** reason) {
   std::array<int, kFootnavCsvColumns.size()> index;
   index.fill(-1);
@@ -60,14 +76,7 @@ FootnavCsvLineKind FootnavCsvLineParser::parse(std::string_view line, core::ImuS
   if (column != nullptr) *column = 0;
   const std::string_view t = detail::trim(line);
   if (t.empty()) return FootnavCsvLineKind::blank;
-  if (t.front() == '#') {
-    constexpr std::string_view key = "nominal_rate_hz=";
-    const std::string_view body = detail::trim(t.substr(1));
-    double hz = 0;
-    if (body.substr(0, key.size()) == key && detail::parse_double(body.substr(key.size()), hz) && hz > 0)
-      nominal_rate_hz_ = hz;
-    return FootnavCsvLineKind::comment;
-  }
+  if (t.front() == '#') return parse_footnav_csv_comment(t, &meta_, reason) ? FootnavCsvLineKind::comment : FootnavCsvLineKind::bad;
   // The header is recognised wherever it comes: a writer that restarts sends it again.
   if (detail::trim(t.substr(0, t.find(','))) == kFootnavCsvColumns[0]) return parse_header(t, reason);
   if (!header_seen_) {

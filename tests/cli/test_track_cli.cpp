@@ -219,6 +219,36 @@ TEST(TrackCli, TheGyroRangeARawCountsFileStatesReachesTheTracker) {
   EXPECT_LT(pair_stated, 0.5 * pair_off) << pair_stated << " m with the files' range, " << pair_off << " without";
 }
 
+// footnav's own CSV states the range as metadata (`simulate --gyro-fs-dps` writes it): track and
+// stream take it from there as from raw counts.
+TEST(TrackCli, TheGyroRangeAFootnavCsvStatesReachesTheTracker) {
+  const fs::path d = scratch_dir("gyro_range_csv");
+  const std::string rec = (d / "rec.csv").string();
+  ASSERT_EQ(run_footnav("simulate --scenario rectangle --seed 3 --rate 200 --gyro-fs-dps 250 -q -o " + rec, d).status, 0);
+  std::ifstream text(rec);
+  std::string first, second;
+  std::getline(text, first);
+  std::getline(text, second);
+  std::getline(text, second);
+  EXPECT_EQ(second.rfind("# gyro_range_rad_s=4.3655", 0), 0u) << second;
+  const auto summary = [&](const std::string& extra) {
+    const fs::path out = d / "s.json";
+    const auto r = run_footnav("track " + rec + " --method eskf -q --summary " + out.string() + " " + extra, d);
+    EXPECT_EQ(r.status, 0) << extra << ": " << r.output;
+    std::ifstream in(out);
+    return nlohmann::json::parse(in);
+  };
+  const auto stated = summary(""), off = summary("--set gyro_range_rad_s=0");
+  const double stated_m = stated["return_error_2d_m"].get<double>(), off_m = off["return_error_2d_m"].get<double>();
+  EXPECT_LT(stated_m, 0.5 * off_m) << stated_m << " m with the file's range, " << off_m << " m without";
+  const auto streamed = run_footnav("stream --method eskf - < " + rec, d);
+  ASSERT_EQ(streamed.status, 0) << streamed.output;
+  const std::string last = streamed.output.substr(streamed.output.rfind("{\"clock_restarts\""));
+  const auto end = nlohmann::json::parse(last.substr(0, last.find('\n')));
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(end["p_w"][k].get<double>(), stated["final_position_m"][k].get<double>(), 1e-6) << k;
+}
+
 TEST(TrackCli, SetChangesASettingAndRejectsWhatIsNotOne) {
   const fs::path d = scratch_dir("set");
   const std::string rec = (d / "rec.csv").string();

@@ -95,6 +95,8 @@ TEST_F(FootnavCsv, BadInputGivesOneErrorWithPlace) {
       {"backwards", h + "0.2,1,2,3,4,5,6\n0.1,1,2,3,4,5,6\n", 3, "backwards"},
       {"binary", std::string("\x7f" "ELF\0\0\x01\x02\x03", 9) + std::string(100, '\0'), 1, "binary"},
       {"partial_mag", h.substr(0, h.size() - 1) + ",mag_x_uT\n", 1, "magnetometer"},
+      {"bad_gyro_range", "# made by hand\n# gyro_range_rad_s=-4\n" + h + "0,1,2,3,4,5,6\n", 2, "gyro_range_rad_s"},
+      {"gyro_range_not_a_number", "# gyro_range_rad_s=fast\n" + h + "0,1,2,3,4,5,6\n", 1, "positive number"},
   };
   for (const auto& c : cases) {
     const std::string p = write(std::string(c.name) + ".csv", c.content);
@@ -105,6 +107,23 @@ TEST_F(FootnavCsv, BadInputGivesOneErrorWithPlace) {
     EXPECT_NE(r.error().to_string().find(c.words), std::string::npos)
         << c.name << ": " << r.error().to_string();
   }
+}
+
+// The gyro's range as metadata: written, read back, and the readings at it counted as saturated.
+TEST_F(FootnavCsv, TheGyroRangeIsMetadataThatReadsBack) {
+  std::vector<core::ImuSample> in = random_samples(50, false, 7);
+  in[10].gyro_b.y = 4.3655;  // at the range
+  const std::string p = path("range.csv");
+  ASSERT_TRUE(write_recording_csv(p, in, 400, 4.365588).ok());
+  auto r = read_footnav_csv(p);
+  ASSERT_TRUE(r.ok()) << r.error().to_string();
+  EXPECT_DOUBLE_EQ(r.value().gyro_range_rad_s, 4.365588);
+  EXPECT_GE(r.value().stats.saturated_samples, 1u);
+  const std::string plain = path("plain.csv");
+  ASSERT_TRUE(write_recording_csv(plain, in, 400).ok());
+  auto q = read_footnav_csv(plain);
+  ASSERT_TRUE(q.ok()) << q.error().to_string();
+  EXPECT_EQ(q.value().gyro_range_rad_s, 0.0);
 }
 
 TEST_F(FootnavCsv, NonNumericFieldNamesColumn) {

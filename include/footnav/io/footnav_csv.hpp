@@ -21,9 +21,9 @@ Result<Recording> read_footnav_csv(const std::string& path, const SampleStream* 
 
 /// Writes samples as a footnav CSV through a temporary file (all or nothing). The
 /// magnetometer columns are written when any sample has_mag; others get "nan" there.
-/// nominal_rate_hz > 0 is stored as "# nominal_rate_hz=..." metadata. Path "-" is standard
-/// output (written as it goes).
+/// nominal_rate_hz > 0 is stored as "# nominal_rate_hz=..." metadata, gyro_range_rad_s > 0 as
+/// "# gyro_range_rad_s=...". Path "-" is standard output (written as it goes).
 Status write_recording_csv(const std::string& path, const std::vector<core::ImuSample>& samples,
-                           double nominal_rate_hz = 0);
+                           double nominal_rate_hz = 0, double gyro_range_rad_s = 0);
 
 }  // namespace footnav::io

@@ -19,11 +19,23 @@ inline constexpr std::array<std::string_view, 10> kFootnavCsvColumns = {
 /// What one line of the format was.
 enum class FootnavCsvLineKind {
   sample,   ///< a data line, decoded into the sample
-  comment,  ///< a '#' line (a "# nominal_rate_hz=<Hz>" one sets the rate)
+  comment,  ///< a '#' line (metadata: footnav_csv_comment)
   header,   ///< the column header
   blank,
   bad,      ///< not a line of the format here: the reason says why
 };
+
+/// The metadata a '#' line may hold: "# nominal_rate_hz=<Hz>", "# gyro_range_rad_s=<rad/s>"
+/// (the gyro's full scale: readings there are clipped, docs/eskf.md "Clipped rates").
+struct FootnavCsvMetadata {
+  double nominal_rate_hz = 0;   ///< 0: not stated
+  double gyro_range_rad_s = 0;  ///< 0: not stated
+};
+
+/// Reads one '#' line into *meta. False, with *reason, when it states a gyro range that is not
+/// a positive number (a wrong range would misread the readings); a rate that is not one, and any
+/// other comment, are no metadata.
+bool parse_footnav_csv_comment(std::string_view line, FootnavCsvMetadata* meta, const char** reason);
 
 class FootnavCsvLineParser {
  public:
@@ -36,7 +48,9 @@ class FootnavCsvLineParser {
   bool header_seen() const { return header_seen_; }
   bool has_mag_columns() const { return index_[7] >= 0; }
   /// Rate named by a "# nominal_rate_hz=" comment (Hz), 0 when none.
-  double nominal_rate_hz() const { return nominal_rate_hz_; }
+  double nominal_rate_hz() const { return meta_.nominal_rate_hz; }
+  /// The gyro's range named by a "# gyro_range_rad_s=" comment (rad/s), 0 when none.
+  double gyro_range_rad_s() const { return meta_.gyro_range_rad_s; }
 
  private:
   FootnavCsvLineKind parse_header(std::string_view line, const char** reason);
@@ -44,7 +58,7 @@ class FootnavCsvLineParser {
   std::array<int, kFootnavCsvColumns.size()> index_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
   int needed_ = 0;  ///< fields a data line must have: up to the last column used
   bool header_seen_ = false;
-  double nominal_rate_hz_ = 0;
+  FootnavCsvMetadata meta_;
 };
 
 }  // namespace footnav::io
