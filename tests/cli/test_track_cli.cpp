@@ -168,6 +168,25 @@ TEST(TrackCli, EverySummaryCarriesEveryFaultCounterForEveryMethod) {
 
 namespace {
 
+/// The summary of `track REC --method eskf` with the extra arguments.
+nlohmann::json eskf_summary(const fs::path& d, const std::string& rec, const std::string& extra) {
+  const fs::path out = d / "s.json";
+  const auto r = run_footnav("track " + rec + " --method eskf -q --summary " + out.string() + " " + extra, d);
+  EXPECT_EQ(r.status, 0) << extra << ": " << r.output;
+  std::ifstream in(out);
+  return nlohmann::json::parse(in);
+}
+
+/// The recording on a pipe through `stream --method eskf` ends where track's summary does.
+void expect_stream_ends_as_tracked(const fs::path& d, const std::string& rec, const nlohmann::json& tracked) {
+  const auto streamed = run_footnav("stream --method eskf - < " + rec, d);
+  ASSERT_EQ(streamed.status, 0) << streamed.output;
+  const std::string last = streamed.output.substr(streamed.output.rfind("{\"clock_restarts\""));
+  const auto end = nlohmann::json::parse(last.substr(0, last.find('\n')));
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(end["p_w"][k].get<double>(), tracked["final_position_m"][k].get<double>(), 1e-6) << k;
+}
+
 // A gyro set to +-250 deg/s clips the rectangle's swings. The raw counts file says so in its
 // metadata; track takes the range from there and ends nearer its start (where the rectangle
 // ends) than with the range turned off; the same range given by hand gives the same walk, and
@@ -180,25 +199,13 @@ TEST(TrackCli, TheGyroRangeARawCountsFileStatesReachesTheTracker) {
   ASSERT_EQ(sim.status, 0) << sim.output;
   ASSERT_EQ(sim.output.find(" 0 gyroscope samples"), std::string::npos) << sim.output;  // it clips
   EXPECT_NE(run_footnav("simulate --scenario rectangle --gyro-fs-dps 300 -o " + rec + "x", d).status, 0);
-  const auto summary = [&](const std::string& extra) {
-    const fs::path out = d / "s.json";
-    const auto r = run_footnav("track " + rec + " --method eskf -q --summary " + out.string() + " " + extra, d);
-    EXPECT_EQ(r.status, 0) << extra << ": " << r.output;
-    std::ifstream in(out);
-    return nlohmann::json::parse(in);
-  };
-  const auto stated = summary(""), off = summary("--set gyro_range_rad_s=0");
-  const auto by_hand = summary("--set gyro_range_rad_s=4.365588");  // 32767 / 131 deg/s
+  const auto stated = eskf_summary(d, rec, ""), off = eskf_summary(d, rec, "--set gyro_range_rad_s=0");
+  const auto by_hand = eskf_summary(d, rec, "--set gyro_range_rad_s=4.365588");  // 32767 / 131 deg/s
   const double stated_m = stated["return_error_2d_m"].get<double>(), off_m = off["return_error_2d_m"].get<double>();
   EXPECT_LT(stated_m, 0.5 * off_m) << stated_m << " m with the file's range, " << off_m << " m without";
   EXPECT_NEAR(by_hand["return_error_2d_m"].get<double>(), stated_m, 1e-3);
 
-  const auto streamed = run_footnav("stream --method eskf - < " + rec, d);
-  ASSERT_EQ(streamed.status, 0) << streamed.output;
-  const std::string last = streamed.output.substr(streamed.output.rfind("{\"clock_restarts\""));
-  const auto end = nlohmann::json::parse(last.substr(0, last.find('\n')));
-  for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(end["p_w"][k].get<double>(), stated["final_position_m"][k].get<double>(), 1e-6) << k;
+  expect_stream_ends_as_tracked(d, rec, stated);
 
   // Two feet: each foot's file states its range.
   const std::string left = (d / "l.csv").string(), right = (d / "r.csv").string();
@@ -231,22 +238,10 @@ TEST(TrackCli, TheGyroRangeAFootnavCsvStatesReachesTheTracker) {
   std::getline(text, second);
   std::getline(text, second);
   EXPECT_EQ(second.rfind("# gyro_range_rad_s=4.3655", 0), 0u) << second;
-  const auto summary = [&](const std::string& extra) {
-    const fs::path out = d / "s.json";
-    const auto r = run_footnav("track " + rec + " --method eskf -q --summary " + out.string() + " " + extra, d);
-    EXPECT_EQ(r.status, 0) << extra << ": " << r.output;
-    std::ifstream in(out);
-    return nlohmann::json::parse(in);
-  };
-  const auto stated = summary(""), off = summary("--set gyro_range_rad_s=0");
+  const auto stated = eskf_summary(d, rec, ""), off = eskf_summary(d, rec, "--set gyro_range_rad_s=0");
   const double stated_m = stated["return_error_2d_m"].get<double>(), off_m = off["return_error_2d_m"].get<double>();
   EXPECT_LT(stated_m, 0.5 * off_m) << stated_m << " m with the file's range, " << off_m << " m without";
-  const auto streamed = run_footnav("stream --method eskf - < " + rec, d);
-  ASSERT_EQ(streamed.status, 0) << streamed.output;
-  const std::string last = streamed.output.substr(streamed.output.rfind("{\"clock_restarts\""));
-  const auto end = nlohmann::json::parse(last.substr(0, last.find('\n')));
-  for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(end["p_w"][k].get<double>(), stated["final_position_m"][k].get<double>(), 1e-6) << k;
+  expect_stream_ends_as_tracked(d, rec, stated);
 }
 
 TEST(TrackCli, SetChangesASettingAndRejectsWhatIsNotOne) {
