@@ -15,6 +15,8 @@ double horizontal_distance_m(const core::Vec3& a, const core::Vec3& b) {
   return std::hypot(double(b.x - a.x), double(b.y - a.y));
 }
 
+double capture_period_s(const Trajectory& foot) { return median_period_s(foot.t_s, [](double t) { return t; }); }
+
 /// The positions with every run held longer than max_repeats (the capture over a gap) missing.
 std::vector<core::Vec3> without_held_runs(const Trajectory& foot, std::size_t n, int max_repeats) {
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
@@ -37,9 +39,9 @@ struct CapturedPositions {
   std::vector<std::pair<double, double>> gaps_s;
 };
 
-CapturedPositions captured_positions(const Trajectory& foot, std::size_t n, const MocapStanceSettings& settings) {
+CapturedPositions captured_positions(const Trajectory& foot, std::size_t n, const MocapStanceSettings& settings,
+                                     double period_s) {
   CapturedPositions c{without_held_runs(foot, n, settings.max_repeats), {}};
-  const double period_s = median_period_s(foot.t_s, [](double t) { return t; });
   for (std::size_t k = 0; k < n;) {
     if (c.p_w[k].is_finite()) {
       ++k;
@@ -54,10 +56,9 @@ CapturedPositions captured_positions(const Trajectory& foot, std::size_t n, cons
 }
 
 std::vector<std::pair<double, double>> stances_of(const Trajectory& foot, const std::vector<core::Vec3>& p_w,
-                                                  const MocapStanceSettings& settings) {
+                                                  const MocapStanceSettings& settings, double period_s) {
   std::vector<std::pair<double, double>> runs;
   const std::size_t n = p_w.size();
-  const double period_s = median_period_s(foot.t_s, [](double t) { return t; });
   if (n < 3 || !(period_s > 0)) return runs;
   const std::size_t h = std::max<std::size_t>(1, std::size_t(std::lround(settings.window_s / 2 / period_s)));
   for (std::size_t k = h; k + h < n; ++k) {
@@ -82,13 +83,14 @@ std::vector<std::pair<double, double>> stances_of(const Trajectory& foot, const 
 
 std::vector<std::pair<double, double>> mocap_stances(const Trajectory& foot, const MocapStanceSettings& settings) {
   const std::size_t n = std::min(foot.t_s.size(), foot.p_w.size());
-  return stances_of(foot, without_held_runs(foot, n, settings.max_repeats), settings);
+  return stances_of(foot, without_held_runs(foot, n, settings.max_repeats), settings, capture_period_s(foot));
 }
 
 std::vector<StrideLength> strides_between_stances(const Trajectory& foot, const MocapStanceSettings& settings) {
   const std::size_t n = std::min(foot.t_s.size(), foot.p_w.size());
-  const CapturedPositions captured = captured_positions(foot, n, settings);
-  const std::vector<std::pair<double, double>> stances = stances_of(foot, captured.p_w, settings);
+  const double period_s = capture_period_s(foot);
+  const CapturedPositions captured = captured_positions(foot, n, settings, period_s);
+  const std::vector<std::pair<double, double>> stances = stances_of(foot, captured.p_w, settings, period_s);
   std::vector<double> mid_s;
   for (const auto& [from, to] : stances) mid_s.push_back((from + to) / 2);
   const std::vector<core::Vec3> p = interpolate_at(foot, mid_s);

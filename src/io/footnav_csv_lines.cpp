@@ -76,7 +76,8 @@ FootnavCsvLineKind FootnavCsvLineParser::parse(std::string_view line, core::ImuS
   if (column != nullptr) *column = 0;
   const std::string_view t = detail::trim(line);
   if (t.empty()) return FootnavCsvLineKind::blank;
-  if (t.front() == '#') return parse_footnav_csv_comment(t, &meta_, reason) ? FootnavCsvLineKind::comment : FootnavCsvLineKind::bad;
+  if (t.front() == '#')
+    return parse_footnav_csv_comment(t, &meta_, reason) ? FootnavCsvLineKind::comment : FootnavCsvLineKind::bad;
   // The header is recognised wherever it comes: a writer that restarts sends it again.
   if (detail::trim(t.substr(0, t.find(','))) == kFootnavCsvColumns[0]) return parse_header(t, reason);
   if (!header_seen_) {

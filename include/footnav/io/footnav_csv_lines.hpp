@@ -19,7 +19,7 @@ inline constexpr std::array<std::string_view, 10> kFootnavCsvColumns = {
 /// What one line of the format was.
 enum class FootnavCsvLineKind {
   sample,   ///< a data line, decoded into the sample
-  comment,  ///< a '#' line (metadata: footnav_csv_comment)
+  comment,  ///< a '#' line (metadata: parse_footnav_csv_comment)
   header,   ///< the column header
   blank,
   bad,      ///< not a line of the format here: the reason says why

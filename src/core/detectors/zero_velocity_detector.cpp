@@ -54,6 +54,7 @@ void ZeroVelocityDetector::reset() {
   for (real& r : recent_swing_s_) r = 0;
   for (real& r : recent_stride_s_) r = 0;
   stance_s_ = last_stance_s_ = 0;
+  rhythm_swing_s_ = 0;
   rhythm_stance_ = false;
   rhythm_band_s_ = 0;
   shoe_ref_ = shoe_sum_d_ = Vec3{};
@@ -271,12 +272,8 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
   if (rhythm_stance_ && T < thr) rhythm_stance_ = false;
   bool rhythm = rhythm_stance_;
   if (!stance_ && s.rhythm_gain > 1) {
-    const real e = steady_median(recent_swing_s_);
-    // A run's cadence: the longer of the last two strides (the one, at a gait's start).
-    const real a = recent_stride_s_[0], b = recent_stride_s_[1];
-    const real stride = a > b ? a : b;
-    const bool due = e > 0 && stride > 0 && stride < s.rhythm_max_stride_s && swing_s_ >= s.rhythm_from * e &&
-                     swing_s_ <= s.rhythm_to * e;
+    const real e = rhythm_swing_s_;
+    const bool due = e > 0 && swing_s_ >= s.rhythm_from * e && swing_s_ <= s.rhythm_to * e;
     rhythm_band_s_ = due && T < thr * s.rhythm_gain ? rhythm_band_s_ + dt_s : real(0);
     // Only a plateau that has lasted, not a swing's turning point.
     rhythm = rhythm_band_s_ >= s.rhythm_min_s;
@@ -328,6 +325,10 @@ bool ZeroVelocityDetector::update(const Vec3& accel_b, const Vec3& gyro_b, real 
           recent_stride_s_[0] = recent_stride_s_[1];
           recent_stride_s_[1] = last_stance_s_ + diag_.last_swing_s;
         }
+        // A run's cadence: the longer of the last two strides (the one, at a gait's start).
+        const real a = recent_stride_s_[0], b = recent_stride_s_[1];
+        const real stride = a > b ? a : b;
+        rhythm_swing_s_ = stride > 0 && stride < s.rhythm_max_stride_s ? steady_median(recent_swing_s_) : real(0);
       }
     }
   }

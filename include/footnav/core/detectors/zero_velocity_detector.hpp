@@ -132,6 +132,7 @@ class ZeroVelocityDetector {
   real recent_swing_s_[3] = {};   ///< s: the last three steps' swings (0: none yet)
   real recent_stride_s_[2] = {};  ///< s: the last two strides of a gait (a stance no longer than the swing after it, and that swing)
   real stance_s_ = 0, last_stance_s_ = 0;  ///< s: of the current stance, of the last one
+  real rhythm_swing_s_ = 0;       ///< s: the swing the rhythm expects next (0: no steady run's rhythm), set as each swing ends
   bool rhythm_stance_ = false;    ///< the stance began in the rhythm's window
   real rhythm_band_s_ = 0;        ///< s the swing's T has stayed under the rhythm's threshold
   real ln_threshold_ = 0, ln_threshold_min_ = 0, ln_threshold_max_ = 0, ln_peak_ratio_ = 0;
