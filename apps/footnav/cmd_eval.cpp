@@ -161,25 +161,28 @@ std::optional<pipeline::TrackOptions> options_of(const std::string& variant, con
   return o;
 }
 
-eval::ManifestResults run_with(const eval::Manifest& manifest, const pipeline::TrackOptions& options,
-                               unsigned jobs, bool pairs, const std::function<void()>& done = {}) {
+/// Runs the recordings of `manifest`; with `pairs`, each one's partner comes from `whole` (the
+/// manifest before --only), so that --only keeps a selected foot's other foot.
+eval::ManifestResults run_with(const eval::Manifest& manifest, const eval::Manifest& whole,
+                               const pipeline::TrackOptions& options, unsigned jobs, bool pairs,
+                               const std::function<void()>& done = {}) {
   pipeline::PairOptions pair;
   pair.track = options;
   return eval::run_manifest_with(manifest, options.method, jobs, [&](const eval::RecordingEntry& e) {
-    eval::RecordingResult res = pairs ? eval::evaluate_recording_paired(manifest, e, pair)
+    eval::RecordingResult res = pairs ? eval::evaluate_recording_paired(whole, e, pair)
                                       : eval::evaluate_recording(e, options);
     if (done) done();
     return res;
   });
 }
 
-int run_comparison(const EvalArgs& a, const eval::Manifest& manifest) {
+int run_comparison(const EvalArgs& a, const eval::Manifest& manifest, const eval::Manifest& whole) {
   std::vector<eval::ManifestResults> runs;
   bool ok = true;
   for (const std::string& method : a.compare) {
     const auto options = options_of(method, a);
     if (!options) return 2;
-    runs.push_back(run_with(manifest, *options, a.jobs, a.pairs));
+    runs.push_back(run_with(manifest, whole, *options, a.jobs, a.pairs));
     runs.back().method = method;  // the variant's whole name heads its column
     ok = ok && runs.back().all_ok();
     ok = !print_warnings(runs.back()) && ok;
@@ -201,6 +204,7 @@ int run_manifest(const EvalArgs& args) {
     fmt::print(stderr, "footnav eval: {}\n", m.error);
     return 1;
   }
+  const eval::Manifest whole = m.value;
   if (!args.only.empty()) {
     std::vector<eval::RecordingEntry>& all = m.value.recordings;
     const auto kept = [&](const eval::RecordingEntry& e) {
@@ -213,7 +217,7 @@ int run_manifest(const EvalArgs& args) {
       return 2;
     }
   }
-  if (!args.compare.empty()) return run_comparison(args, m.value);
+  if (!args.compare.empty()) return run_comparison(args, m.value, whole);
   EvalArgs a = args;
   if (a.smooth && a.method == "eskf") a.method = "eskf-smooth";
   report::ProgressBar bar =
@@ -222,7 +226,7 @@ int run_manifest(const EvalArgs& args) {
   const auto options = options_of(a.method, a);
   if (!options) return 2;
   if (a.html.empty()) {
-    r = run_with(m.value, *options, a.jobs, a.pairs, [&] { bar.advance(); });
+    r = run_with(m.value, whole, *options, a.jobs, a.pairs, [&] { bar.advance(); });
   } else if (!a.sets.empty() || a.pairs) {
     print_error(std::string("eval: ") + (a.pairs ? "--pairs" : "--set") + " does not combine with --html yet");
     return 2;

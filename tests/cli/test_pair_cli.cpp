@@ -115,4 +115,17 @@ TEST(PairCli, EvalPairsTracksEveryPartneredRecordingWithItsPartner) {
   }
   EXPECT_EQ(partnered, 44);
   EXPECT_EQ(differ, 6);
+
+  // --only keeps a selected foot's partner: the left walk alone is tracked with its right foot.
+  ASSERT_EQ(run_footnav("eval --manifest " + manifest + " --pairs --only gaitmap-walk-left --json " +
+                            (d / "only.json").string(),
+                        d)
+                .status,
+            0);
+  const nlohmann::json only = nlohmann::json::parse(read_text(d / "only.json"));
+  ASSERT_EQ(only["recordings"].size(), 1u);
+  for (const nlohmann::json& p : pairs["recordings"])
+    if (p["id"] == "gaitmap-walk-left") EXPECT_EQ(only["recordings"][0]["metrics"], p["metrics"]);
+  for (const nlohmann::json& a : alone["recordings"])
+    if (a["id"] == "gaitmap-walk-left") EXPECT_NE(only["recordings"][0]["metrics"], a["metrics"]);
 }
