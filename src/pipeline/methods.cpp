@@ -71,6 +71,7 @@ class EskfMethod final : public CoreMethod<core::EskfTracker> {
  public:
   using CoreMethod::CoreMethod;
   void set_stance_labels(std::shared_ptr<const std::vector<uint8_t>> labels) { labels_ = std::move(labels); }
+  void add_to_summary(Summary* s) const override { s->clipped_rates = t_.diagnostics().clipped_rates; }
   core::TrackerOutput push(const core::ImuSample& s) override {
     const uint64_t k = t_.samples();
     core::TrackerOutput out = labels_ ? t_.push(s, k < labels_->size() && (*labels_)[k] != 0) : t_.push(s);

@@ -22,6 +22,7 @@ nlohmann::json summary_json(const Summary& s) {
   j["faults"] = faults_json(s.faults);
   j["short_swings"] = s.short_swings;
   j["in_place_swings"] = s.in_place_swings;
+  j["clipped_rates"] = s.clipped_rates;
   j["c1_segments"] = s.c1_segments;
   j["c2_segments"] = s.c2_segments;
   return j;

@@ -241,6 +241,11 @@ TEST(TrackCli, TheGyroRangeAFootnavCsvStatesReachesTheTracker) {
   const auto stated = eskf_summary(d, rec, ""), off = eskf_summary(d, rec, "--set gyro_range_rad_s=0");
   const double stated_m = stated["return_error_2d_m"].get<double>(), off_m = off["return_error_2d_m"].get<double>();
   EXPECT_LT(stated_m, 0.5 * off_m) << stated_m << " m with the file's range, " << off_m << " m without";
+  // The summary counts the readings taken as clipped (within 1.5 % of the range, per axis): at
+  // least those at it (saturated_samples), none without a range.
+  EXPECT_GE(stated["clipped_rates"].get<int>(), stated["faults"]["saturated_samples"].get<int>());
+  EXPECT_GT(stated["faults"]["saturated_samples"].get<int>(), 0);
+  EXPECT_EQ(off["clipped_rates"].get<int>(), 0);
   expect_stream_ends_as_tracked(d, rec, stated);
 }
 

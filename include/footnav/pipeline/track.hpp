@@ -77,6 +77,7 @@ struct Summary {
   core::TrackerFaults faults;              ///< samples skipped or bridged, by cause (every method)
   uint32_t short_swings = 0;               ///< swings that moved the foot but were no steps
   uint32_t in_place_swings = 0;            ///< swings in place: the foot held, no step
+  uint32_t clipped_rates = 0;              ///< ESKF: gyro axis readings taken as clipped (a known range)
   uint32_t c1_segments = 0;                ///< motion segments by Eq. (9) alone (paper Table 1)
   uint32_t c2_segments = 0;                ///< motion segments by Eq. (10) alone
 };
