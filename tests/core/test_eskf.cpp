@@ -98,6 +98,38 @@ TEST(Eskf, ZeroVelocityUpdateOnAStationaryFootDrivesVelocityToZero) {
   EXPECT_TRUE(is_positive_definite(f.covariance()));
 }
 
+// A foot that pitches up and back down where it stands, from rest to rest, read at 100 Hz by a
+// sensor whose gyro samples lag its accelerometer's by 0 or 5 ms. Integrated without updates,
+// the foot ends where it began only when gyro_delay_s is the sensor's lag: the specific force
+// then turns with the attitude of its own instant (a 5 ms mismatch leaks g x 5 ms x the pitch,
+// 1.5 cm over the motion).
+TEST(Eskf, TheGyroDelayPairsEachSpecificForceWithTheAttitudeOfItsInstant) {
+  const double dt = 0.01, period = 0.6, amplitude = 1.0;  // s, s, rad
+  const auto pitch = [&](double t) { return t <= 0 || t >= period ? 0.0 : amplitude * (1 - std::cos(2 * M_PI * t / period)) / 2; };
+  const auto rate = [&](double t) { return t <= 0 || t >= period ? 0.0 : amplitude * M_PI / period * std::sin(2 * M_PI * t / period); };
+  const auto drift = [&](double lag_s, real setting_s) {
+    EskfSettings s;
+    s.gyro_delay_s = setting_s;
+    Eskf f(s);
+    f.reset(Quat::identity(), Vec3{});
+    for (int k = 1; k <= int((period + 0.2) / dt); ++k) {
+      const double t = k * dt, th = pitch(t);
+      // About body y: gravity's reading in the body frame turns the other way.
+      const Vec3 accel_b{real(-std::sin(th) * kStandardGravity_mps2), 0, real(std::cos(th) * kStandardGravity_mps2)};
+      f.predict(accel_b, Vec3{0, real(rate(t - lag_s)), 0}, real(dt));
+    }
+    return std::hypot(double(f.p_w().x), double(f.p_w().y));
+  };
+  const double lag = 0.005;
+  const double matched = drift(lag, real(lag)), ignored = drift(lag, 0);
+  const double plain = drift(0, 0), needless = drift(0, real(lag));
+  std::printf("gyro 5 ms late: %.4f m with the delay, %.4f without; gyro on time: %.4f without, %.4f with\n",
+              matched, ignored, plain, needless);
+  EXPECT_LT(matched, 0.3 * ignored);
+  EXPECT_LT(plain, 0.3 * needless);
+  EXPECT_GT(ignored, 0.01);
+}
+
 // A general row, then a direct observation of the height, with one injection for both: the
 // height's residual at z + held is the one it has after the first update's own injection, so P
 // is the same to the bit and the state differs only by how the two corrections are composed.

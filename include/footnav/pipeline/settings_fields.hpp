@@ -111,6 +111,7 @@ void visit(core::EskfTrackerSettings& s, V&& v) {
   v("filter_init_accel_bias_std_mps2", s.filter.init_accel_bias_std_mps2);
   v("filter_init_gyro_bias_std_rad_s", s.filter.init_gyro_bias_std_rad_s);
   v("filter_covariance_interval_s", s.filter.covariance_interval_s);
+  v("filter_gyro_delay_s", s.filter.gyro_delay_s);
   visit_detector("detector_", s.detector, v);
   v("reference_dt_s", s.reference_dt_s);
   v("zupt_velocity_std_mps", s.zupt_velocity_std_mps);

@@ -220,17 +220,21 @@ void Eskf::predict(const Vec3& accel_b, const Vec3& gyro_b, real dt) {
   correction_ = EskfVector{};
   const Vec3 f_b = accel_b - x_.ba_b;
   const Vec3 w_b = gyro_b - x_.bg_b;
-  // Attitude: q <- q (x) Exp(w dt) (Sola Eq. 260c); the specific force is rotated with the
-  // mid-interval attitude, second order in dt.
+  // Attitude: q <- q (x) Exp(w dt) (Sola Eq. 260c). The specific force is rotated with the
+  // mid-interval attitude (second order in dt), or, for a gyro whose samples lag the
+  // accelerometer's by gyro_delay_s, with the attitude that much later (docs/eskf.md, "Prediction").
   const Quat half_turn = Quat::from_rotation_vector(w_b * (dt / 2));
   const Quat q_mid = x_.q_b_to_w * half_turn;  // unit to rounding: both factors are
-  const Vec3 f_w = q_mid.rotate(f_b);
+  const Quat q_f = settings_.gyro_delay_s != 0
+                       ? x_.q_b_to_w * Quat::from_rotation_vector(w_b * (dt / 2 + settings_.gyro_delay_s))
+                       : q_mid;
+  const Vec3 f_w = q_f.rotate(f_b);
   const Vec3 a_w = f_w + kGravity_w;
   x_.p_w += x_.v_w * dt + a_w * (dt * dt / 2);
   x_.v_w += a_w * dt;
   x_.q_b_to_w = (q_mid * half_turn).normalized();  // Exp(w dt) = Exp(w dt / 2)^2
 
-  const Mat3 r = q_mid.to_matrix();
+  const Mat3 r = q_f.to_matrix();
   // The first prediction of an interval is held as it is (so that one alone propagates as
   // before, to the bit), the sums start with the second.
   if (pending_n_ == 0) {
