@@ -105,8 +105,9 @@ TEST(Eskf, ZeroVelocityUpdateOnAStationaryFootDrivesVelocityToZero) {
 // 1.5 cm over the motion).
 TEST(Eskf, TheGyroDelayPairsEachSpecificForceWithTheAttitudeOfItsInstant) {
   const double dt = 0.01, period = 0.6, amplitude = 1.0;  // s, s, rad
-  const auto pitch = [&](double t) { return t <= 0 || t >= period ? 0.0 : amplitude * (1 - std::cos(2 * M_PI * t / period)) / 2; };
-  const auto rate = [&](double t) { return t <= 0 || t >= period ? 0.0 : amplitude * M_PI / period * std::sin(2 * M_PI * t / period); };
+  const auto moving = [&](double t) { return t > 0 && t < period; };
+  const auto pitch = [&](double t) { return moving(t) ? amplitude * (1 - std::cos(2 * M_PI * t / period)) / 2 : 0.0; };
+  const auto rate = [&](double t) { return moving(t) ? amplitude * M_PI / period * std::sin(2 * M_PI * t / period) : 0.0; };
   const auto drift = [&](double lag_s, real setting_s) {
     EskfSettings s;
     s.gyro_delay_s = setting_s;
@@ -115,7 +116,8 @@ TEST(Eskf, TheGyroDelayPairsEachSpecificForceWithTheAttitudeOfItsInstant) {
     for (int k = 1; k <= int((period + 0.2) / dt); ++k) {
       const double t = k * dt, th = pitch(t);
       // About body y: gravity's reading in the body frame turns the other way.
-      const Vec3 accel_b{real(-std::sin(th) * kStandardGravity_mps2), 0, real(std::cos(th) * kStandardGravity_mps2)};
+      const Vec3 accel_b{real(-std::sin(th) * kStandardGravity_mps2), 0,
+                         real(std::cos(th) * kStandardGravity_mps2)};
       f.predict(accel_b, Vec3{0, real(rate(t - lag_s)), 0}, real(dt));
     }
     return std::hypot(double(f.p_w().x), double(f.p_w().y));

@@ -66,9 +66,9 @@ struct EskfSettings {
   /// smoother needs 0: it reads one transition and prior per prediction). For the device's
   /// cost (docs/eskf.md, "Cost on the device").
   real covariance_interval_s = 0;
-  /// s the gyro's samples lag the accelerometer's (their signal chains' delays differ): the
-  /// specific force is rotated with the attitude this long after the interval's middle, where
-  /// the gyro's sample puts the attitude of the specific force's instant. 0: the middle.
+  /// s the gyro's samples lag the accelerometer's (their signal chains differ): the specific
+  /// force is rotated with the attitude this long after the interval's middle. 0: the middle,
+  /// the attitude of the specific force's instant when both are sampled together.
   real gyro_delay_s = 0;
 };
 
