@@ -43,8 +43,8 @@ TEST(ManifestRun, EveryRealRecordingRuns) {
 
 
 // The ceiling of a detector: a run's stored stance labels through the ESKF. The labels ZUPTed on
-// every stance sample beat the detector on this run, which misses its short stances (the
-// labels' own figure with pyshoe's filter is 0.136 m).
+// every stance sample beat the plain threshold on this run, which misses its short stances (the
+// labels' own figure with pyshoe's filter is 0.136 m; the gait's rhythm finds them).
 TEST(ManifestRun, StoredStanceLabelsTakeTheDetectorsPlace) {
   if (!testing::have_data()) GTEST_SKIP() << "FOOTNAV_DATA has no manifest.json: set FOOTNAV_DATA";
   const auto m = read_manifest(testing::data_dir() / "manifest.json");
@@ -52,6 +52,7 @@ TEST(ManifestRun, StoredStanceLabelsTakeTheDetectorsPlace) {
   const RecordingEntry* run = find_recording(m.value, "vicon-2017-11-27-11-18-11");
   ASSERT_NE(run, nullptr);
   pipeline::TrackOptions detector;
+  ASSERT_EQ(pipeline::set_assignment("detector_rhythm_gain=1", &detector), "");
   pipeline::TrackOptions labels;
   ASSERT_EQ(pipeline::set_assignment("stance=labels", &labels), "");
   ASSERT_EQ(pipeline::set_assignment("zupt_threshold_ratio=1e9", &labels), "");
