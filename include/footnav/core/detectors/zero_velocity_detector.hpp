@@ -30,7 +30,7 @@
 // reported as such (Diagnostics::short_swing) so that trackers do not count it as a step, and a
 // swing whose angular rate stays below min_swing_peak_rate_rad_s as in place (the foot moved
 // where it stands: trackers hold it there).
-// The gait's rhythm (rhythm_gain > 1, off by default): from rhythm_from to rhythm_to times the
+// The gait's rhythm (rhythm_gain > 1; 1 turns it off): from rhythm_from to rhythm_to times the
 // expected swing (the median of the last three, when the rhythm is steady), a plateau of T under
 // rhythm_gain x thr for rhythm_min_s is a stance too, in a run's cadence (strides shorter than
 // rhythm_max_stride_s): a run's short stance on a rolling foot, which SHOE reads above the
@@ -69,7 +69,7 @@ struct ZeroVelocityDetectorSettings {
   real min_stance_s = real(0.01);        ///< s the raw decision must hold before a stance begins
   real min_swing_s = real(0.3);          ///< s: shorter swings are flagged short (no step)
   real min_swing_peak_rate_rad_s = real(2.0);  ///< rad/s: a swing never this fast is in place (0: none; docs/eskf.md)
-  real rhythm_gain = real(1);            ///< threshold x this where the gait's rhythm expects the next stance (1: off)
+  real rhythm_gain = real(4);            ///< threshold x this where the gait's rhythm expects the next stance (1: off)
   real rhythm_from = real(0.8);          ///< ... from this fraction of the recent swings' duration
   real rhythm_to = real(1.3);            ///< ... to this one
   real rhythm_min_s = real(0.03);        ///< s under that threshold before such a stance begins (a stance's plateau, not a swing's turning point)

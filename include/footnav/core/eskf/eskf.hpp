@@ -69,7 +69,7 @@ struct EskfSettings {
   /// s the gyro's samples lag the accelerometer's (their signal chains differ): the specific
   /// force is rotated with the attitude this long after the interval's middle. 0: the middle,
   /// the attitude of the specific force's instant when both are sampled together.
-  real gyro_delay_s = 0;
+  real gyro_delay_s = real(0.0025);
 };
 
 /// What one prediction used, for the smoother: F = I + blocks built from these.

@@ -78,10 +78,12 @@ struct AdaptiveStanceSettings {
   bool swing_lead = true;
 
   /// Eq. (12) integrates from the stance's end: a stance held by hysteresis alone while the
-  /// foot already rolls off would lose the start of the swing.
+  /// foot already rolls off would lose the start of the swing. The gait's rhythm, measured with
+  /// the ESKF only, stays off here.
   static ZeroVelocityDetectorSettings no_hysteresis() {
     ZeroVelocityDetectorSettings s;
     s.hysteresis_ratio = real(1);
+    s.rhythm_gain = real(1);
     return s;
   }
 };
