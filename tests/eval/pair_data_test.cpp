@@ -185,7 +185,7 @@ void xsens_pairs(const pipeline::TrackOptions& track, double* max_g_out) {
               "legs from parallel, median %.1f deg fused, %.1f deg the left foot alone\n",
               crossed, straight, min_width, max_g, median(angle_fused), median(angle_alone));
   *max_g_out = max_g;
-  // Measured 13 of 504 and -0.108 m without the contact updates, 21 of 504 and -0.139 m on the
+  // Measured 13 of 504 and -0.102 m without the contact updates, 22 of 504 and -0.143 m on the
   // default (turn pivots are no steps): short of "never" (docs/two_feet.md).
   EXPECT_LE(crossed, straight / 20);
   EXPECT_GE(min_width, -0.15);
@@ -197,9 +197,9 @@ TEST(PairData, XsensPairsNeverCrossAndTheirLegsRunParallel) {
   double max_g = 0, max_g0 = 0;
   xsens_pairs(pipeline::TrackOptions{}, &max_g);
   xsens_pairs(without_contact(), &max_g0);
-  // Measured up to 1.22 without the contact updates: where the feet come to point the same way
+  // Measured up to 1.23 without the contact updates: where the feet come to point the same way
   // the ellipsoid replaces the sphere at once, and the soft update closes only part of that gap
-  // at each sample. On the default measured 1.27 (docs/two_feet.md).
+  // at each sample. On the default measured 1.15 (docs/two_feet.md).
   EXPECT_LE(max_g0, 1.25);
   std::printf("g after the constraint up to %.3f (default), %.3f (without the contact updates)\n", max_g, max_g0);
 }

@@ -74,7 +74,7 @@ TEST(TrackPairSim, TenMinuteWalkFusedFeetEndCloserThanEachAlone) {
     fused += e.fused / 5;
   }
   std::printf("5 seeds: alone %.3f m, fused %.3f m (%.0f %%)\n", alone, fused, 100 * fused / alone);
-  // Measured: 83 % (docs/two_feet.md); the two feet's common heading error stays.
+  // Measured: 70 % on the default (docs/two_feet.md); the two feet's common heading error stays.
   EXPECT_LT(fused, 0.9 * alone);
 }
 
