@@ -8,6 +8,7 @@ the group geometric means is <= 0.95 and no group is above 1.05. Standard librar
 
 usage: adoption-verdict.py MANIFEST BASE.json[#METHOD] CANDIDATE.json[#METHOD] [--without SOURCE]
        adoption-verdict.py MANIFEST BASE.json[#METHOD] --loso CANDIDATE... 
+       adoption-verdict.py MANIFEST BASE.json[#METHOD] --loto SOURCE CANDIDATE...
   BASE / CANDIDATE: an `eval --json` file, or one written by `eval --compare A,B,...` with the
   run's column name after '#' (without it, its first run; with '#*' every run of the file).
   --without SOURCE: leave a source's groups out (SOURCE one of the names printed in the table's
@@ -15,6 +16,9 @@ usage: adoption-verdict.py MANIFEST BASE.json[#METHOD] CANDIDATE.json[#METHOD] [
   --loso: a scan's leave-one-source-out figures. For each source, the candidate a scan would
   choose without that source's recordings (the lowest mean of the group means over the other
   sources), and what that choice gives on the source left out, beside the choice made on all.
+  --loto SOURCE: the same leave-one-out per recording of SOURCE (a trial's ratio to BASE under
+  the candidate chosen without that trial, beside the choice made on all), with the group means
+  of those ratios.
 """
 import argparse
 import json
@@ -101,13 +105,13 @@ def by_id(run):
     return {r["id"]: r for r in run["recordings"]}
 
 
-def verdict(manifest, base, cand, without=None):
+def verdict(manifest, base, cand, without=None, without_id=None):
     rows, groups = [], {g: [] for g, _ in GROUPS}
     source = dict(GROUPS)
     b, c = by_id(base), by_id(cand)
     for rec in manifest["recordings"]:
         g = group_of(rec)
-        if g is None or (without and source[g] == without):
+        if g is None or (without and source[g] == without) or rec["id"] == without_id:
             continue
         rb, rc = b.get(rec["id"]), c.get(rec["id"])
         mb = (rb or {}).get("metrics") or {}
@@ -158,6 +162,26 @@ def loso(manifest, base, candidates):
     return out, name(best_all)
 
 
+def loto(manifest, base, candidates, src):
+    """[(group, recording, choice without it, its ratio so, its ratio under the all-data choice)],
+    all-data choice."""
+    def name(c):
+        return c.get("method", "?")
+
+    full = {name(c): verdict(manifest, base, c) for c in candidates}
+    best_all = min(candidates, key=lambda c: full[name(c)][3])
+    ratios = {n: {row[1]: row[5] for row in v[0] if row[3] is not None} for n, v in full.items()}
+    out = []
+    for rec in manifest["recordings"]:
+        g = group_of(rec)
+        if g is None or dict(GROUPS)[g] != src or rec["id"] not in ratios[name(best_all)]:
+            continue
+        without = {name(c): verdict(manifest, base, c, without_id=rec["id"])[3] for c in candidates}
+        chosen = min(candidates, key=lambda c: without[name(c)])
+        out.append((g, rec["id"], name(chosen), ratios[name(chosen)][rec["id"]], ratios[name(best_all)][rec["id"]]))
+    return out, name(best_all)
+
+
 def fmt(v, digits=3):
     return "-" if v is None else f"{v:.{digits}f}"
 
@@ -168,6 +192,8 @@ def main(argv):
     ap.add_argument("base")
     ap.add_argument("candidate", nargs="?")
     ap.add_argument("--loso", nargs="+", metavar="CANDIDATE", help="the runs of a scan (FILE#* for all of a file)")
+    ap.add_argument("--loto", nargs="+", metavar=("SOURCE", "CANDIDATE"),
+                    help="a scan's leave-one-trial-out figures on SOURCE's recordings")
     ap.add_argument("--without", help="leave this source out (vicon, xio, openshoe, microstrain, gaitmap, xsens)")
     ap.add_argument("--per-recording", action="store_true", help="print every recording's ratio too")
     ap.add_argument("--json", help="write the group means and the verdict to this file")
@@ -183,8 +209,24 @@ def main(argv):
             figures = ", ".join(f"{g} {on_src[g]:.3f} / {on_all[g]:.3f}" for g in on_src)
             print(f"{src:<12} {chosen:<56} {figures}")
         return 0
+    if a.loto:
+        if len(a.loto) < 2:
+            ap.error("--loto SOURCE CANDIDATE...")
+        candidates = [run for spec in a.loto[1:] for run in load_runs(spec)]
+        rows, chosen_all = loto(manifest, base, candidates, a.loto[0])
+        print(f"base: {base.get('method', '?')}; {len(candidates)} candidates; chosen on all: {chosen_all}")
+        print(f"{'recording':<28} {'chosen without it':<56} {'ratio so':>8} {'on all':>8}")
+        for _, rid, chosen, r, r_all in rows:
+            print(f"{rid:<28} {chosen:<56} {r:>8.3f} {r_all:>8.3f}")
+        for g, _ in GROUPS:
+            rs = [(r, r_all) for gg, _, _, r, r_all in rows if gg == g]
+            if rs:
+                gm = math.exp(sum(math.log(r) for r, _ in rs) / len(rs))
+                gm_all = math.exp(sum(math.log(r) for _, r in rs) / len(rs))
+                print(f"{g}: geometric mean {gm:.3f} left out one by one, {gm_all:.3f} chosen on all ({len(rs)})")
+        return 0
     if not a.candidate:
-        ap.error("a CANDIDATE, or --loso CANDIDATE...")
+        ap.error("a CANDIDATE, --loso CANDIDATE... or --loto SOURCE CANDIDATE...")
     cand = load_run(a.candidate)
     rows, means, counts, overall, word = verdict(manifest, base, cand, a.without)
     print(f"base: {base.get('method', '?')}   candidate: {cand.get('method', '?')}")

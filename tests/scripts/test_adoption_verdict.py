@@ -66,6 +66,14 @@ failed = run("c", 0.05, 0.05, 0.05, 0.1, 10)
 failed["recordings"][0]["metrics"] = {}
 means, word = v.verdict(MANIFEST, base, failed)[1], v.verdict(MANIFEST, base, failed)[4]
 check(math.isinf(means["Vicon walks"]) and "Vicon walks" in word, word)
+# Leave-one-trial-out: each Vicon trial's ratio under the candidate chosen without it. A gains
+# on the walk only, B on the run only; A wins on all, B once the walk is left out.
+a, b = run("A", 0.05, 0.10, 0.10, 0.20, 10), run("B", 0.10, 0.06, 0.10, 0.20, 10)
+rows, chosen_all = v.loto(MANIFEST, base, [a, b], "vicon")
+got = {rid: (chosen, round(r, 9), round(r_all, 9)) for _, rid, chosen, r, r_all in rows}
+check(chosen_all == "A", chosen_all)
+check(got == {"walk": ("B", 1.0, 0.5), "run": ("A", 1.0, 1.0), "crawl": ("A", 1.0, 1.0)}, f"loto {got}")
+check(v.loto(MANIFEST, base, [a, b], "openshoe")[0][0][1] == "loop", "a source's own recordings only")
 
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
