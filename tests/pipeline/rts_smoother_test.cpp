@@ -500,7 +500,7 @@ TEST(RtsSmoother, NotWorseThanTheFilterOnTheViconWalks) {
   for (const eval::RecordingEntry& r : m.value.recordings) {
     if (r.id.rfind("vicon-", 0) != 0) continue;
     // The ESKF without the rolling contact, the still foot's rate and the gait's rhythm: on
-    // today's default the smoother loses the crawl (0.078 m against 0.047 m) and the gaitmap
+    // today's default the smoother loses the crawl (0.076 m against 0.043 m) and the gaitmap
     // walks, and with the rhythm the run 2017-11-27-11-18-11 (0.178 m against 0.137 m), not yet
     // solved (docs/eskf.md, "Smoother").
     TrackOptions o;
