@@ -143,13 +143,19 @@ def verdict(manifest, base, cand, without=None, without_id=None):
     return rows, means, {g: len(groups[g]) for g in means}, overall, word
 
 
+def name(run):
+    return run.get("method", "?")
+
+
+def scan(manifest, base, candidates):
+    """Every candidate's verdict on all recordings, by name, and the one the rule's mean chooses."""
+    full = {name(c): verdict(manifest, base, c) for c in candidates}
+    return full, min(candidates, key=lambda c: full[name(c)][3])
+
+
 def loso(manifest, base, candidates):
     """[(source, choice without it, its means on the source, the all-data choice's)], all-data choice."""
-    def name(c):
-        return c.get("method", "?")
-
-    full = {name(c): verdict(manifest, base, c) for c in candidates}
-    best_all = min(candidates, key=lambda c: full[name(c)][3])
+    full, best_all = scan(manifest, base, candidates)
     out = []
     for src in dict.fromkeys(source for _, source in GROUPS):
         if not any(dict(GROUPS)[g] == src for g in full[name(best_all)][1]):
@@ -165,11 +171,7 @@ def loso(manifest, base, candidates):
 def loto(manifest, base, candidates, src):
     """[(group, recording, choice without it, its ratio so, its ratio under the all-data choice)],
     all-data choice."""
-    def name(c):
-        return c.get("method", "?")
-
-    full = {name(c): verdict(manifest, base, c) for c in candidates}
-    best_all = min(candidates, key=lambda c: full[name(c)][3])
+    full, best_all = scan(manifest, base, candidates)
     ratios = {n: {row[1]: row[5] for row in v[0] if row[3] is not None} for n, v in full.items()}
     out = []
     for rec in manifest["recordings"]:

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -204,29 +205,31 @@ int run_manifest(const EvalArgs& args) {
     fmt::print(stderr, "footnav eval: {}\n", m.error);
     return 1;
   }
-  const eval::Manifest whole = m.value;
+  // --only selects the recordings to run; `whole` keeps every one, for the partners of --pairs.
+  const eval::Manifest& whole = m.value;
+  eval::Manifest only{whole.path, {}};
   if (!args.only.empty()) {
-    std::vector<eval::RecordingEntry>& all = m.value.recordings;
-    const auto kept = [&](const eval::RecordingEntry& e) {
-      return std::any_of(args.only.begin(), args.only.end(),
-                         [&](const std::string& p) { return e.id.compare(0, p.size(), p) == 0; });
-    };
-    all.erase(std::remove_if(all.begin(), all.end(), [&](const auto& e) { return !kept(e); }), all.end());
-    if (all.empty()) {
+    std::copy_if(whole.recordings.begin(), whole.recordings.end(), std::back_inserter(only.recordings),
+                 [&](const eval::RecordingEntry& e) {
+                   return std::any_of(args.only.begin(), args.only.end(),
+                                      [&](const std::string& p) { return e.id.compare(0, p.size(), p) == 0; });
+                 });
+    if (only.recordings.empty()) {
       print_error("eval --only: no recording of " + args.manifest + " has an id starting with one of those");
       return 2;
     }
   }
-  if (!args.compare.empty()) return run_comparison(args, m.value, whole);
+  const eval::Manifest& selected = args.only.empty() ? whole : only;
+  if (!args.compare.empty()) return run_comparison(args, selected, whole);
   EvalArgs a = args;
   if (a.smooth && a.method == "eskf") a.method = "eskf-smooth";
   report::ProgressBar bar =
-      report::ProgressBar::on_stderr("footnav eval", m.value.recordings.size());
+      report::ProgressBar::on_stderr("footnav eval", selected.recordings.size());
   eval::ManifestResults r;
   const auto options = options_of(a.method, a);
   if (!options) return 2;
   if (a.html.empty()) {
-    r = run_with(m.value, whole, *options, a.jobs, a.pairs, [&] { bar.advance(); });
+    r = run_with(selected, whole, *options, a.jobs, a.pairs, [&] { bar.advance(); });
   } else if (!a.sets.empty() || a.pairs) {
     print_error(std::string("eval: ") + (a.pairs ? "--pairs" : "--set") + " does not combine with --html yet");
     return 2;
@@ -235,7 +238,7 @@ int run_manifest(const EvalArgs& args) {
     const std::filesystem::path html(a.html);
     const std::string folder = html.stem().string() + "_reports";
     report::ManifestReport mr = report::run_manifest_report(
-        m.value, a.method, a.jobs, html.parent_path() / folder, folder + "/", [&] { bar.advance(); });
+        selected, a.method, a.jobs, html.parent_path() / folder, folder + "/", [&] { bar.advance(); });
     bar.finish();
     for (const std::string& e : mr.errors) fmt::print(stderr, "footnav eval: {}\n", e);
     if (!write_atomic(a.html, report::eval_page_html(mr, "footnav eval: " + a.manifest))) return 1;

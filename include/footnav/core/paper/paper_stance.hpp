@@ -71,7 +71,7 @@ class GaitStance final : public PaperStance {
 };
 
 struct AdaptiveStanceSettings {
-  ZeroVelocityDetectorSettings detector = no_hysteresis();  ///< docs/paper-method.md
+  ZeroVelocityDetectorSettings detector = paper_chain_detector();  ///< docs/paper-method.md
   real min_step_length_m = real(0.1);  ///< m: a shorter swing is a shuffle or a fidget, no step
   /// A swing's integration starts half the detector's window before the sample that ends the
   /// stance: the window's statistic crosses the threshold once the motion fills part of it.
@@ -80,7 +80,7 @@ struct AdaptiveStanceSettings {
   /// Eq. (12) integrates from the stance's end: a stance held by hysteresis alone while the
   /// foot already rolls off would lose the start of the swing. The gait's rhythm, measured with
   /// the ESKF only, stays off here.
-  static ZeroVelocityDetectorSettings no_hysteresis() {
+  static ZeroVelocityDetectorSettings paper_chain_detector() {
     ZeroVelocityDetectorSettings s;
     s.hysteresis_ratio = real(1);
     s.rhythm_gain = real(1);
